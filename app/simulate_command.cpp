@@ -12,6 +12,7 @@
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/simulation.hpp"
+#include "fem/valve/valve_scenario.hpp"
 
 namespace valveplan::app {
 namespace {
@@ -81,22 +82,41 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
       !std::filesystem::is_directory(options.output, error))
     throw fem::InputError(options.output.string(), 0, "output path exists and is not a folder");
   const std::string text = read_text(options.scenario);
-  const fem::Scenario scenario = fem::parse_scenario(text, options.scenario);
+  fem::Scenario scenario = fem::parse_scenario(text, options.scenario);
   log.detail("read scenario " + options.scenario.string(),
              {{"scenario", options.scenario.string()}});
-  const fem::Mesh mesh = fem::read_mesh_source(scenario.mesh).mesh;
+  fem::Mesh mesh;
+  if (scenario.valve) {
+    fem::ValveModel valve = fem::load_valve(scenario);
+    scenario = fem::complete_valve_scenario(std::move(scenario), valve);
+    mesh = std::move(valve.mesh);
+  } else {
+    mesh = fem::read_mesh_source(scenario.mesh).mesh;
+  }
+  const std::string mesh_name = scenario.valve ? scenario.valve->source : scenario.mesh.string();
   const int quads = shell_quads(mesh);
-  log.detail("read mesh " + scenario.mesh.string() + ": " + std::to_string(mesh.node_count()) +
+  log.detail("read mesh " + mesh_name + ": " + std::to_string(mesh.node_count()) +
                  " nodes, " + std::to_string(quads) + " quads, " +
                  std::to_string(mesh.shells.size() - quads) + " triangles, " +
                  std::to_string(mesh.springs.size()) + " springs",
-             {{"mesh", scenario.mesh.string()}, {"nodes", mesh.node_count()}});
+             {{"mesh", mesh_name}, {"nodes", mesh.node_count()}});
   fem::validate_scenario(scenario, mesh);
 
   *created = create_output_directory(options.output);
-  const fem::SimulationResult result = fem::simulate(
-      scenario, mesh,
-      [&log](double fraction, const std::string& message) { log.progress(fraction, message); });
+  fem::SimulationHooks hooks;
+  hooks.progress = [&log](double fraction, const std::string& message) {
+    log.progress(fraction, message);
+  };
+  hooks.on_attempt = [&log](const fem::IncrementRecord& attempt) {
+    std::ostringstream line;
+    line << "increment to t = " << attempt.time << " (dt " << attempt.increment << "): "
+         << (attempt.accepted ? "converged" : "cut back") << ", " << attempt.iterations
+         << " Newton iterations";
+    if (attempt.rounds > 0) line << " in " << attempt.rounds << " pseudo-inertia rounds";
+    if (!attempt.accepted) line << " (" << attempt.newton.message << ")";
+    log.detail(line.str(), {{"time", attempt.time}, {"accepted", attempt.accepted}});
+  };
+  const fem::SimulationResult result = fem::simulate(scenario, mesh, hooks);
   log.end_progress();
   for (const fem::StepReport& step : result.steps)
     log.detail("step " + step.name + ": " + (step.converged ? "converged" : "failed") + ", " +

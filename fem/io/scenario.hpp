@@ -11,7 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "fem/valve/mitral_valve_parameters.hpp"
+
 namespace valveplan::fem {
+
+/// Pressure conversion [kPa per mmHg] (101.325 kPa / 760 mmHg).
+inline constexpr double kpa_per_mmhg = 0.13332236842105263;
 
 /// A piecewise-linear load curve, constant beyond its ends.
 struct CurveSpec {
@@ -79,18 +84,62 @@ struct SolverSpec {
   double mass_damping = 0.0;         ///< rho/dt^2 scale of the pseudo-inertia [N/mm^3]; 0 = off
 };
 
+/// Springs tying each node of a set to its reference position (zero rest length), e.g. a
+/// compliant annulus (DESIGN.md §2: k = 0.3 N/mm per annulus node).
+struct AnchorSpec {
+  std::string node_set;
+  double stiffness = 0.3;  ///< k [N/mm] per node, in each of x, y, z
+};
+
+/// How a valve's annulus is held (DESIGN.md §2).
+enum class AnnulusSupport {
+  pinned,     ///< every annulus node fixed
+  compliant,  ///< every annulus node on springs of annulus_stiffness to its reference position
+};
+
+/// The valve a scenario closes instead of a bare mesh: `valve = "builtin:..."` or a mesh
+/// file with landmarks. Completed into loads, supports, chordae and metrics by
+/// complete_valve_scenario() (fem/valve/valve_scenario.hpp).
+struct ValveSpec {
+  /// "builtin:normal" | "builtin:prolapse" | "builtin:dilated", or the resolved path of a
+  /// valve mesh file.
+  std::string source;
+  bool builtin = false;                 ///< source names a built-in valve
+  std::filesystem::path landmarks;      ///< side file naming the sets (mesh files; may be empty)
+  MitralValveParameters generator;      ///< [generator] (built-in valves only)
+  AnnulusSupport annulus = AnnulusSupport::pinned;
+  double annulus_stiffness = 0.3;       ///< k [N/mm] per annulus node (compliant)
+};
+
+/// The clinical metrics (DESIGN.md §5) computed at every converged state.
+struct MetricsSpec {
+  bool enabled = false;                ///< on by default for valves
+  std::string annulus_set = "annulus";  ///< node set, in loop order
+  std::string leaflet_set = "leaflets";  ///< shell set; empty = all shells
+  /// Shell sets reported per region; empty = those of A1..P3 and the commissural
+  /// leaflets that exist in the mesh.
+  std::vector<std::string> regions;
+  double roa_resolution = 0.0;         ///< ROA patch edge [mm]; 0 = the thickness
+  double contact_pressure_threshold_kpa = 0.0;  ///< CA: minimum normal pressure [kPa]
+  double percentile = 95.0;            ///< E1/S1 percentile [%]
+  bool area_weighted = false;          ///< area-weighted percentiles and means
+};
+
 struct Scenario {
   std::filesystem::path source;      ///< the scenario file (for messages)
-  std::filesystem::path mesh;        ///< resolved mesh path (.inp, .vtk)
+  std::filesystem::path mesh;        ///< resolved mesh path (.inp, .vtk); empty for built-in valves
+  std::optional<ValveSpec> valve;    ///< set by `valve = ...`
   double thickness = 0.396;          ///< leaflet thickness h [mm]
   MaterialSpec material;
   std::vector<BoundarySpec> boundaries;
   std::optional<PressureSpec> pressure;
   std::vector<SpringSpec> springs;
+  std::vector<AnchorSpec> anchors;
   ContactSpec contact;
   std::vector<CurveSpec> curves;     ///< "ramp" (0,0)-(1,1) is always defined
   std::vector<StepSpec> steps;       ///< default: one step 0 -> 1
   SolverSpec solver;
+  MetricsSpec metrics;
   std::vector<std::string> report_node_sets;  ///< empty: every node set of the mesh
 };
 

@@ -212,6 +212,128 @@ SolverSpec read_solver(const TomlTableReader& table) {
   return solver;
 }
 
+/// The [generator] keys: every MitralValveParameters member under its own name.
+struct GeneratorRealKey {
+  const char* name;
+  double MitralValveParameters::*member;
+};
+struct GeneratorIntegerKey {
+  const char* name;
+  int MitralValveParameters::*member;
+};
+using P = MitralValveParameters;
+constexpr GeneratorRealKey generator_reals[] = {
+    {"anteroposterior_diameter", &P::anteroposterior_diameter},
+    {"intercommissural_diameter", &P::intercommissural_diameter},
+    {"saddle_height_ratio", &P::saddle_height_ratio},
+    {"anterior_depth_fraction", &P::anterior_depth_fraction},
+    {"trigone_fraction", &P::trigone_fraction},
+    {"dilation_percent", &P::dilation_percent},
+    {"anterior_height", &P::anterior_height},
+    {"posterior_height", &P::posterior_height},
+    {"posterior_side_scallop_height", &P::posterior_side_scallop_height},
+    {"commissural_height", &P::commissural_height},
+    {"indentation_height", &P::indentation_height},
+    {"commissural_width", &P::commissural_width},
+    {"p2_width_fraction", &P::p2_width_fraction},
+    {"anterior_profile_exponent", &P::anterior_profile_exponent},
+    {"scallop_profile_exponent", &P::scallop_profile_exponent},
+    {"opening_angle_degrees", &P::opening_angle_degrees},
+    {"mesh_size", &P::mesh_size},
+    {"papillary_depth", &P::papillary_depth},
+    {"papillary_inset", &P::papillary_inset},
+    {"papillary_posterior_offset", &P::papillary_posterior_offset},
+    {"marginal_chord_spacing", &P::marginal_chord_spacing},
+    {"strut_height_fraction", &P::strut_height_fraction},
+    {"basal_height_fraction", &P::basal_height_fraction},
+    {"chord_stiffness", &P::chord_stiffness},
+    {"prolapse_chord_stiffness", &P::prolapse_chord_stiffness},
+    {"chord_slack", &P::chord_slack},
+};
+constexpr GeneratorIntegerKey generator_integers[] = {
+    {"circumferential_divisions", &P::circumferential_divisions},
+    {"radial_divisions", &P::radial_divisions},
+    {"strut_chords_per_side", &P::strut_chords_per_side},
+    {"basal_chords_per_scallop", &P::basal_chords_per_scallop},
+};
+
+MitralValveParameters read_generator(const TomlTableReader& table) {
+  MitralValveParameters parameters;
+  for (const GeneratorRealKey& key : generator_reals)
+    if (const std::optional<double> value = table.real(key.name)) parameters.*key.member = *value;
+  for (const GeneratorIntegerKey& key : generator_integers)
+    if (const std::optional<long long> value = table.integer(key.name)) {
+      if (*value < 0 || *value > 100000)
+        table.fail(key.name, "value " + std::to_string(*value) + " is out of range");
+      parameters.*key.member = static_cast<int>(*value);
+    }
+  try {
+    parameters.validate();
+  } catch (const ConfigError& error) {
+    // Name the file and line of the offending key when the table sets it.
+    const std::string prefix = "generator.";
+    const std::string& key = error.key();
+    const std::string member = key.rfind(prefix, 0) == 0 ? key.substr(prefix.size()) : key;
+    if (table.has(member)) {
+      std::string message = error.what();
+      const std::string quoted = "'" + key + "': ";
+      if (message.rfind(quoted, 0) == 0) message = message.substr(quoted.size());
+      table.fail(member, message);
+    }
+    throw;
+  }
+  return parameters;
+}
+
+std::vector<std::string> generator_keys() {
+  std::vector<std::string> keys;
+  for (const GeneratorRealKey& key : generator_reals) keys.emplace_back(key.name);
+  for (const GeneratorIntegerKey& key : generator_integers) keys.emplace_back(key.name);
+  return keys;
+}
+
+void read_annulus(const TomlTableReader& table, ValveSpec* valve) {
+  const std::string support = table.string("support").value_or("pinned");
+  if (support == "pinned") {
+    valve->annulus = AnnulusSupport::pinned;
+    reject(table, "stiffness", "by support = \"pinned\" (set support = \"compliant\")");
+  } else if (support == "compliant") {
+    valve->annulus = AnnulusSupport::compliant;
+  } else {
+    table.fail("support",
+               "unknown annulus support \"" + support + "\"; allowed: \"pinned\", \"compliant\"");
+  }
+  valve->annulus_stiffness =
+      table.real_in("stiffness", valve->annulus_stiffness, positive, "> 0 [N/mm]");
+}
+
+MetricsSpec read_metrics(const TomlTableReader& table, MetricsSpec metrics) {
+  metrics.enabled = table.boolean("enabled").value_or(true);
+  metrics.annulus_set = table.string("annulus_set").value_or(metrics.annulus_set);
+  if (metrics.annulus_set.empty()) table.fail("annulus_set", "must name the annulus node set");
+  metrics.leaflet_set = table.string("leaflet_set").value_or(metrics.leaflet_set);
+  metrics.regions = table.strings("regions").value_or(metrics.regions);
+  metrics.roa_resolution =
+      table.real_in("roa_resolution_mm", metrics.roa_resolution, non_negative, ">= 0 [mm]");
+  metrics.contact_pressure_threshold_kpa =
+      table.real_in("contact_pressure_threshold_kpa", metrics.contact_pressure_threshold_kpa,
+                    non_negative, ">= 0 [kPa]");
+  metrics.percentile = table.real_in(
+      "percentile", metrics.percentile, [](double v) { return v >= 0.0 && v <= 100.0; },
+      "in [0, 100] [%]");
+  metrics.area_weighted = table.boolean("area_weighted").value_or(metrics.area_weighted);
+  return metrics;
+}
+
+AnchorSpec read_anchor(const TomlTableReader& table) {
+  AnchorSpec anchor;
+  const std::optional<std::string> node_set = table.string("node_set");
+  if (!node_set || node_set->empty()) table.fail("node_set", "required: the node set to anchor");
+  anchor.node_set = *node_set;
+  anchor.stiffness = table.real_in("stiffness", anchor.stiffness, positive, "> 0 [N/mm]");
+  return anchor;
+}
+
 /// A curve name used by `key` must be "ramp" or one of [[curve]].
 void check_curve_reference(const TomlTableReader& table, std::string_view key,
                            const std::string& name, const std::vector<CurveSpec>& curves) {
@@ -235,15 +357,51 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
                      "invalid TOML: " + std::string(error.description()));
   }
   const TomlTableReader root(document, "", file_name,
-                             {"mesh", "thickness", "material", "boundary", "pressure", "springs",
-                              "contact", "curve", "step", "solver", "output"});
+                             {"mesh", "valve", "landmarks", "generator", "annulus", "thickness",
+                              "material", "boundary", "pressure", "springs", "anchor", "contact",
+                              "curve", "step", "solver", "metrics", "output"});
   Scenario scenario;
   scenario.source = file;
+  auto resolve = [&](const std::string& path) {
+    const std::filesystem::path p(path);
+    return p.is_absolute() ? p : (file.parent_path() / p).lexically_normal();
+  };
   const std::optional<std::string> mesh = root.string("mesh");
-  if (!mesh || mesh->empty()) root.fail("mesh", "required: path of the mesh file (.inp or .vtk)");
-  const std::filesystem::path mesh_path(*mesh);
-  scenario.mesh =
-      mesh_path.is_absolute() ? mesh_path : (file.parent_path() / mesh_path).lexically_normal();
+  const std::optional<std::string> valve = root.string("valve");
+  if (mesh && valve)
+    root.fail("valve", "give either mesh (a bare mesh) or valve (a valve to close), not both");
+  if (!valve && (!mesh || mesh->empty()))
+    root.fail("mesh",
+              "required: path of the mesh file (.inp or .vtk), or valve = \"builtin:normal\"");
+  if (mesh) scenario.mesh = resolve(*mesh);
+  if (valve) {
+    if (valve->empty())
+      root.fail("valve", "must name a built-in valve (\"builtin:normal\", \"builtin:prolapse\", "
+                         "\"builtin:dilated\") or a valve mesh file");
+    ValveSpec spec;
+    spec.builtin = valve->rfind("builtin:", 0) == 0;
+    spec.source = spec.builtin ? *valve : resolve(*valve).string();
+    if (!spec.builtin) scenario.mesh = spec.source;
+    if (const std::optional<std::string> landmarks = root.string("landmarks")) {
+      if (spec.builtin)
+        root.fail("landmarks", "not used by a built-in valve (its generator names every set)");
+      spec.landmarks = resolve(*landmarks);
+    }
+    if (const toml::table* table = root.table("generator")) {
+      const TomlTableReader reader(*table, "generator", file_name, generator_keys());
+      if (!spec.builtin)
+        root.fail("generator", "only for built-in valves (valve = \"builtin:...\")");
+      spec.generator = read_generator(reader);
+    }
+    if (const toml::table* table = root.table("annulus"))
+      read_annulus(TomlTableReader(*table, "annulus", file_name, {"support", "stiffness"}), &spec);
+    scenario.valve = spec;
+    scenario.contact.enabled = true;
+    scenario.metrics.enabled = true;
+  } else {
+    for (const char* key : {"landmarks", "generator", "annulus"})
+      reject(root, key, "without valve = ... (a bare mesh has no valve to generate or support)");
+  }
   scenario.thickness = root.real_in("thickness", scenario.thickness, positive, "> 0 [mm]");
 
   if (const toml::table* table = root.table("material"))
@@ -289,6 +447,11 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
         *table, "contact", file_name,
         {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol"}));
 
+  std::vector<const toml::table*> anchor_tables = root.tables("anchor");
+  for (size_t i = 0; i < anchor_tables.size(); ++i)
+    scenario.anchors.push_back(read_anchor(
+        TomlTableReader(*anchor_tables[i], indexed("anchor", i), file_name, {"node_set", "stiffness"})));
+
   std::vector<const toml::table*> step_tables = root.tables("step");
   double start_time = 0.0;
   std::set<std::string> step_names;
@@ -307,6 +470,13 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   if (const toml::table* table = root.table("solver"))
     scenario.solver = read_solver(TomlTableReader(
         *table, "solver", file_name, {"residual_tolerance", "max_iterations", "mass_damping"}));
+
+  if (const toml::table* table = root.table("metrics"))
+    scenario.metrics = read_metrics(
+        TomlTableReader(*table, "metrics", file_name,
+                        {"enabled", "annulus_set", "leaflet_set", "regions", "roa_resolution_mm",
+                         "contact_pressure_threshold_kpa", "percentile", "area_weighted"}),
+        scenario.metrics);
 
   if (const toml::table* table = root.table("output")) {
     const TomlTableReader reader(*table, "output", file_name, {"node_sets"});

@@ -22,7 +22,4 @@ Scenario read_scenario(const std::filesystem::path& file);
 /// messages and to resolve the mesh path).
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& file);
 
-/// Pressure conversion used for `value_mmhg` [kPa per mmHg].
-inline constexpr double kpa_per_mmhg = 0.133322;
-
 }  // namespace valveplan::fem

@@ -211,8 +211,8 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution) c
     report.ok = s.lu->info() == Eigen::Success;
     return report;
   }
-  if (s.symmetric || s.shift > 0.0) {
-    // A shifted factor only defines a regularized direction; GMRES would undo the shift.
+  if (s.symmetric) {
+    // Symmetric: the exact solve, or with a shift the regularized (descent) direction.
     *solution = s.cholesky.solve(rhs);
     report.ok = s.cholesky.info() == Eigen::Success && solution->allFinite();
     return report;

@@ -44,8 +44,12 @@ class LinearSolver {
   /// non-symmetric. If allow_shift, a shift is added until the symmetric part factors.
   LinearSolveReport factorize(const SparseMatrix& matrix, bool symmetric_hint,
                               bool allow_shift = true);
-  /// Solves with the last factorization (the unshifted matrix when non-symmetric GMRES is
-  /// used; the shifted one otherwise). Requires a successful factorize().
+  /// Solves with the last factorization. Symmetric K: the Cholesky solve (of K + shift I
+  /// when a shift was needed: a regularized descent direction). Non-symmetric K: GMRES on
+  /// the unshifted K, preconditioned by the (shifted if needed) Cholesky factor of its
+  /// symmetric part, i.e. the exact Newton direction (a regularized one would make Newton
+  /// converge only linearly on follower loads); UMFPACK LU when GMRES stagnates.
+  /// Requires a successful factorize().
   LinearSolveReport solve(const VectorXd& rhs, VectorXd* solution) const;
   /// Back-substitution with the Cholesky factor of the last symmetric (part of the) matrix.
   VectorXd solve_symmetric_part(const VectorXd& rhs) const;

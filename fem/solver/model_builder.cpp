@@ -6,6 +6,7 @@
 #include "fem/core/check.hpp"
 #include "fem/material/lee_sacks_material.hpp"
 #include "fem/material/neo_hookean_material.hpp"
+#include "fem/terms/anchor_spring_term.hpp"
 #include "fem/terms/bending_term.hpp"
 #include "fem/terms/inertia_term.hpp"
 #include "fem/terms/pressure_term.hpp"
@@ -87,6 +88,13 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
     parameters.slack = s.law == "tension-only" ? s.slack : 0.0;
     parameters.law = s.law == "tension-only" ? SpringLaw::tension_only : SpringLaw::linear;
     model.add_term(std::make_shared<SpringTerm>(mesh, springs, parameters), 1.0, -1, "springs");
+  }
+
+  if (!scenario.anchors.empty()) {
+    std::vector<Anchor> anchors;
+    for (const AnchorSpec& a : scenario.anchors)
+      for (int node : mesh.node_sets.at(a.node_set)) anchors.push_back({node, mesh.nodes[node], a.stiffness});
+    model.add_term(std::make_shared<AnchorSpringTerm>(std::move(anchors)), 1.0, -1, "anchors");
   }
 
   if (scenario.contact.enabled) {

@@ -13,8 +13,9 @@ namespace {
 // Newton on the static problem at time t from *y, with the tolerance relative to the
 // forces in balance at the start.
 NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& options,
-                          LinearSolver* linear_solver, VectorXd* y) {
+                          LinearSolver* linear_solver, VectorXd* y, int max_iterations = 0) {
   NewtonOptions newton = options.newton;
+  if (max_iterations > 0) newton.max_iterations = std::min(newton.max_iterations, max_iterations);
   const double scale = problem.force_scale(*y);
   newton.residual_tolerance =
       std::max(options.absolute_tolerance, options.relative_tolerance * scale);
@@ -23,17 +24,25 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 
 // One increment to time t from the converged *y; on success *y is the new equilibrium.
 NewtonReport solve_increment(const Model& model, double t, const SteppingOptions& options,
-                             SolverWorkspace* workspace, VectorXd* y, int* iterations) {
+                             SolverWorkspace* workspace, VectorXd* y, int* iterations,
+                             int* rounds) {
   LinearSolver* linear_solver = &workspace->linear_solver;
   const ModelProblem static_problem(model, t, {}, &workspace->assembler, options.timings);
   VectorXd trial = *y;
   if (options.dof_masses.size() == model.dof_count()) {
     // Proximal (mass-damped) solves, re-anchored at each result, until the static solve
-    // from the current iterate converges.
+    // from the current iterate converges. The damping adapts: a round that fails is
+    // retried from its anchor with 4x the damping (shorter move), a round that converges
+    // easily halves it (longer moves), within [1/64, 4^6] of the given damping.
     InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
+    double factor = 1.0;
+    constexpr double min_factor = 1.0 / 64.0, max_factor = 4096.0;
     NewtonReport last;
     for (int round = 0; round < options.max_inertia_rounds; ++round) {
+      *rounds = round + 1;
+      const VectorXd anchor = trial;
       inertia.set_anchor(model.full_state(trial, t));
+      inertia.set_time_step(options.inertia_time_step / std::sqrt(factor));
       const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler,
                                 options.timings);
       NewtonOptions newton = options.newton;
@@ -41,9 +50,20 @@ NewtonReport solve_increment(const Model& model, double t, const SteppingOptions
                                            options.relative_tolerance * damped.force_scale(trial));
       last = solve_newton(damped, &trial, linear_solver, newton);
       *iterations += last.iterations;
-      if (!last.converged()) return last;
+      if (!last.converged()) {
+        trial = anchor;
+        if (factor >= max_factor) return last;
+        factor = std::min(max_factor, 4.0 * factor);
+        continue;
+      }
+      if (last.iterations <= options.easy_iterations) factor = std::max(min_factor, 0.5 * factor);
+      // Until the last round, a short static attempt: far from equilibrium another
+      // proximal round is cheaper than a long Newton run on the undamped problem.
+      const bool last_round = round + 1 == options.max_inertia_rounds;
       VectorXd candidate = trial;
-      NewtonReport finish = solve_static(static_problem, options, linear_solver, &candidate);
+      NewtonReport finish =
+          solve_static(static_problem, options, linear_solver, &candidate,
+                       last_round ? 0 : options.inertia_finish_iterations);
       *iterations += finish.iterations;
       if (finish.converged()) {
         *y = candidate;
@@ -85,10 +105,13 @@ StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOpt
     IncrementRecord record;
     record.time = target;
     record.increment = target - *time;
-    record.newton = solve_increment(model, target, options, workspace, &trial, &iterations);
+    record.newton =
+        solve_increment(model, target, options, workspace, &trial, &iterations, &record.rounds);
+    record.iterations = iterations;
     outcome.newton_iterations += iterations;
     record.accepted = record.newton.converged();
     outcome.increments.push_back(record);
+    if (options.on_attempt) options.on_attempt(record);
     if (record.accepted) {
       *time = target;
       *y = trial;

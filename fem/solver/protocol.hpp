@@ -28,23 +28,32 @@ struct StepDefinition {
   std::vector<std::pair<std::string, bool>> group_activation;  ///< set before the step
 };
 
+struct IncrementRecord;
+
 struct SteppingOptions {
   NewtonOptions newton;
   double relative_tolerance = 1e-8;   ///< ||r|| <= this * force scale (see ModelProblem)
   double absolute_tolerance = 1e-12;  ///< floor on the residual tolerance [N]
   VectorXd dof_masses;                ///< lumped mass per full DOF for pseudo-inertia; empty = off
   double inertia_time_step = 1.0;     ///< dt of the pseudo-inertia [s]
-  int max_inertia_rounds = 20;        ///< proximal solves per increment before giving up
+  int max_inertia_rounds = 50;        ///< proximal solves per increment before giving up
+  /// Newton iterations of the static solve that follows each proximal round but the last
+  /// (the last gets newton.max_iterations).
+  int inertia_finish_iterations = 8;
   int easy_iterations = 5;            ///< increments converging within this grow
   double growth = 1.5;
   double cutback = 0.5;
   Timings* timings = nullptr;  ///< accumulates evaluation times when non-null
+  /// Called after every increment attempt, accepted or cut back (logs, diagnostics).
+  std::function<void(const IncrementRecord&)> on_attempt;
 };
 
 struct IncrementRecord {
   double time = 0.0;
   double increment = 0.0;
   bool accepted = false;
+  int iterations = 0;   ///< Newton iterations of the attempt, pseudo-inertia rounds included
+  int rounds = 0;       ///< pseudo-inertia rounds used (0 without pseudo-inertia)
   NewtonReport newton;  ///< the final (static) Newton solve of the increment
 };
 

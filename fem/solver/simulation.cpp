@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fem/core/check.hpp"
+#include "fem/metrics/contact_area_map.hpp"
 #include "fem/metrics/element_stress.hpp"
 #include "fem/solver/model_builder.hpp"
 
@@ -33,6 +34,8 @@ ElementFields element_fields(const ModelBuild& build, const Mesh& mesh, const Ve
   ElementFields fields;
   fields.first_principal_stress_kpa.assign(mesh.shells.size(), 0.0);
   fields.first_principal_strain.assign(mesh.shells.size(), 0.0);
+  fields.contact_fraction.assign(mesh.shells.size(), 0.0);
+  fields.contact_pressure_kpa.assign(mesh.shells.size(), 0.0);
   if (!build.membrane) return fields;
   const std::vector<ElementStressStrain> values = membrane_stress_strain(*build.membrane, x);
   const auto& elements = build.membrane->elements();
@@ -66,12 +69,39 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
       require_set(mesh.shell_sets, scenario.pressure->surface, "pressure.surface", "shell set");
     require_curve(scenario.pressure->curve, "pressure.curve");
   }
+  std::vector<int> spring_owner(mesh.springs.size(), -1);
   for (size_t i = 0; i < scenario.springs.size(); ++i) {
     const std::string key = "springs[" + std::to_string(i) + "]";
     if (mesh.springs.empty()) throw ConfigError(key, "the mesh has no springs (T3D2 / lines)");
-    if (!scenario.springs[i].spring_set.empty())
-      require_set(mesh.spring_sets, scenario.springs[i].spring_set, key + ".spring_set",
-                  "spring set");
+    const std::string& set = scenario.springs[i].spring_set;
+    if (!set.empty()) require_set(mesh.spring_sets, set, key + ".spring_set", "spring set");
+    std::vector<int> members;
+    if (set.empty())
+      for (size_t k = 0; k < mesh.springs.size(); ++k) members.push_back(static_cast<int>(k));
+    else
+      members = mesh.spring_sets.at(set);
+    for (int spring : members) {
+      if (spring_owner[spring] >= 0)
+        throw ConfigError(key + ".spring_set",
+                          "spring " + std::to_string(spring) + " is also in springs[" +
+                              std::to_string(spring_owner[spring]) +
+                              "]; each spring may have one law (it would be counted twice)");
+      spring_owner[spring] = static_cast<int>(i);
+    }
+  }
+  for (size_t i = 0; i < scenario.anchors.size(); ++i)
+    require_set(mesh.node_sets, scenario.anchors[i].node_set,
+                "anchor[" + std::to_string(i) + "].node_set", "node set");
+  if (scenario.metrics.enabled) {
+    require_set(mesh.node_sets, scenario.metrics.annulus_set, "metrics.annulus_set", "node set");
+    if (mesh.node_sets.at(scenario.metrics.annulus_set).size() < 3)
+      throw ConfigError("metrics.annulus_set", "the annulus loop needs at least 3 nodes");
+    if (!scenario.metrics.leaflet_set.empty())
+      require_set(mesh.shell_sets, scenario.metrics.leaflet_set, "metrics.leaflet_set",
+                  "shell set");
+    for (size_t i = 0; i < scenario.metrics.regions.size(); ++i)
+      require_set(mesh.shell_sets, scenario.metrics.regions[i],
+                  "metrics.regions[" + std::to_string(i) + "]", "shell set");
   }
   if (scenario.contact.enabled) {
     if (mesh.shells.empty()) throw ConfigError("contact", "the mesh has no shell elements");
@@ -86,13 +116,36 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
     throw InputError(scenario.mesh.string(), 0, "the mesh has no elements");
 }
 
+ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mesh) {
+  const MetricsSpec& spec = scenario.metrics;
+  ClinicalMetricsOptions options;
+  options.annulus_loop = mesh.node_sets.at(spec.annulus_set);
+  options.leaflet_shells = spec.leaflet_set.empty() ? std::vector<int>{}
+                                                    : mesh.shell_sets.at(spec.leaflet_set);
+  if (spec.leaflet_set.empty())
+    for (int e = 0; e < static_cast<int>(mesh.shells.size()); ++e)
+      options.leaflet_shells.push_back(e);
+  for (const std::string& region : spec.regions) options.regions[region] = mesh.shell_sets.at(region);
+  options.thickness = scenario.thickness;
+  options.roa.resolution = spec.roa_resolution;
+  options.contact.pressure_threshold = 1e-3 * spec.contact_pressure_threshold_kpa;  // kPa -> MPa
+  options.statistics.percentile = spec.percentile;
+  options.statistics.area_weighted = spec.area_weighted;
+  return options;
+}
+
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
-                          const ProgressCallback& progress) {
+                          const SimulationHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
   ModelBuild build = build_model(scenario, mesh);
   Model& model = *build.model;
+  build.stepping.timings = hooks.timings;
+  build.stepping.on_attempt = hooks.on_attempt;
   SolverWorkspace workspace;
+  workspace.linear_solver.set_timings(hooks.timings);
+  const std::optional<ClinicalMetricsOptions> metrics =
+      scenario.metrics.enabled ? std::optional(metrics_options(scenario, mesh)) : std::nullopt;
   double time = 0.0;
   VectorXd y = model.free_part(model.reference());
   const double total = build.steps.empty() ? 1.0 : std::max(build.steps.back().end_time, 1e-300);
@@ -100,7 +153,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
   for (const StepDefinition& step : build.steps) {
     const StepOutcome outcome =
         run_step(model, step, build.stepping, &workspace, &time, &y, [&](double t) {
-          if (progress) progress(std::min(1.0, t / total), step.name);
+          if (hooks.progress) hooks.progress(std::min(1.0, t / total), step.name);
         });
     StepReport report;
     report.name = outcome.name;
@@ -120,7 +173,20 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
     }
     const VectorXd x = model.full_state(y, time);
     result.positions.push_back(x);
-    result.fields.push_back(element_fields(build, mesh, x));
+    ElementFields fields = element_fields(build, mesh, x);
+    if (metrics) {
+      ClinicalMetrics values =
+          clinical_metrics(mesh, x, fields.first_principal_stress_kpa,
+                           fields.first_principal_strain, build.contact.get(), *metrics);
+      fields.contact_fraction = values.contact.element_contact_fraction;
+      fields.contact_pressure_kpa = values.contact.element_pressure_kpa;
+      result.metrics.push_back(std::move(values));
+    } else if (build.contact) {
+      ContactAreaResult contact = contact_area_map(mesh, *build.contact, x);
+      fields.contact_fraction = std::move(contact.element_contact_fraction);
+      fields.contact_pressure_kpa = std::move(contact.element_pressure_kpa);
+    }
+    result.fields.push_back(std::move(fields));
   }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -9,6 +9,9 @@
 
 #include "fem/core/mesh.hpp"
 #include "fem/io/scenario.hpp"
+#include "fem/metrics/clinical_metrics.hpp"
+#include "fem/solver/protocol.hpp"
+#include "fem/solver/timings.hpp"
 
 namespace valveplan::fem {
 
@@ -28,6 +31,11 @@ struct StepReport {
 struct ElementFields {
   std::vector<double> first_principal_stress_kpa;  ///< S1 per shell element [kPa]
   std::vector<double> first_principal_strain;      ///< E1 (Green-Lagrange) per shell [-]
+  /// Share of each shell's Gauss-point area in leaflet contact, in [0, 1] (all 0 without
+  /// contact; contact_area_map.hpp).
+  std::vector<double> contact_fraction;
+  /// Area-weighted mean normal contact pressure per shell [kPa].
+  std::vector<double> contact_pressure_kpa;
 };
 
 struct SimulationResult {
@@ -38,6 +46,8 @@ struct SimulationResult {
   double wall_seconds = 0.0;
   std::vector<VectorXd> positions;    ///< converged positions at the end of each step [mm]
   std::vector<ElementFields> fields;  ///< fields at the end of each step
+  /// Clinical metrics at the end of each step (scenario.metrics.enabled; else empty).
+  std::vector<ClinicalMetrics> metrics;
 };
 
 /// fraction in [0, 1] of the whole protocol, and a short message.
@@ -48,8 +58,22 @@ using ProgressCallback = std::function<void(double fraction, const std::string& 
 /// naming the key, or InputError naming the mesh file and entity.
 void validate_scenario(const Scenario& scenario, const Mesh& mesh);
 
+/// Called after every increment attempt (see SteppingOptions::on_attempt).
+using AttemptCallback = std::function<void(const IncrementRecord&)>;
+
+/// Optional hooks of a run: progress, per-attempt log, time accounting (benchmarks).
+struct SimulationHooks {
+  ProgressCallback progress;
+  AttemptCallback on_attempt;
+  Timings* timings = nullptr;
+};
+
+/// The metrics' options for `scenario` on `mesh` (annulus loop, leaflets, regions,
+/// thickness, ROA / CA / statistics settings). Assumes validate_scenario passed.
+ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mesh);
+
 /// Runs the scenario. Never throws on numerical failure: reports it in the result.
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
-                          const ProgressCallback& progress = {});
+                          const SimulationHooks& hooks = {});
 
 }  // namespace valveplan::fem

@@ -63,7 +63,7 @@ LeafletLayout::LeafletLayout(double anterior_arc, double posterior_arc,
   VP_CHECK(anterior_arc > 0.0 && posterior_arc > 0.0, "positive arc lengths expected");
   const double width = parameters.commissural_width;
   if (width > 0.4 * std::min(anterior_arc, posterior_arc))
-    throw ConfigError("valve.commissural_width",
+    throw ConfigError("generator.commissural_width",
                       "must be <= 40 % of the shorter annulus arc (" +
                           std::to_string(std::min(anterior_arc, posterior_arc)) + " mm), got " +
                           std::to_string(width));

@@ -57,7 +57,7 @@ bool is_commissural(LeafletRegion region);
 class LeafletLayout {
  public:
   /// Arc lengths of the anterior and posterior annulus arcs [mm]. Throws
-  /// ConfigError("valve.commissural_width") when a commissural leaflet would take more
+  /// ConfigError("generator.commissural_width") when a commissural leaflet would take more
   /// than 40 % of either arc.
   LeafletLayout(double anterior_arc, double posterior_arc, const MitralValveParameters& parameters);
 

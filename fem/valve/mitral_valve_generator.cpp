@@ -74,7 +74,7 @@ ValveModel generate_mitral_valve(const AnnulusCurve& curve, const AnnulusCurve& 
                layout_curve.anterolateral_commissure == k,
            "the layout curve must have the annulus curve's points and commissures");
   if (!winds_once_about_axis(curve.points))
-    throw ConfigError("valve.annulus",
+    throw ConfigError("generator.annulus",
                       "must wind once counter-clockwise about the valve axis "
                       "(star-shaped about its centroid)");
   const std::vector<double> arc = cumulative_arc_length(layout_curve.points);
@@ -106,7 +106,7 @@ ValveModel generate_mitral_valve(const AnnulusCurve& curve, const AnnulusCurve& 
       message << "too large: the leaflet at annulus node " << i << " (height " << height
               << " mm) would lean " << lean << " mm inward, past 90 % of its distance " << radius
               << " mm from the axis";
-      throw ConfigError("valve.opening_angle_degrees", message.str());
+      throw ConfigError("generator.opening_angle_degrees", message.str());
     }
     const Vec3 inward(-annulus.x() / radius, -annulus.y() / radius, 0.0);
     const Vec3 free_edge = annulus + lean * inward - height * std::cos(alpha) * Vec3::UnitZ();
@@ -181,7 +181,7 @@ ValveModel parametric_mitral_valve(const MitralValveParameters& parameters,
                                    double dilation_percent) {
   parameters.validate();
   if (!(dilation_percent > -50.0 && dilation_percent <= 100.0))
-    throw ConfigError("valve.dilation_percent",
+    throw ConfigError("generator.dilation_percent",
                       "must be in (-50, 100] [%], got " + std::to_string(dilation_percent));
   constexpr int samples = 4096;
   const std::vector<Vec3> dense = saddle_annulus_polyline(parameters, samples);

@@ -45,8 +45,8 @@ namespace valveplan::fem {
 
 /// The valve on a prepared annulus: `curve` and the tips in the valve frame, `frame`
 /// mapping them to world coordinates. Validates the parameters; throws ConfigError
-/// ("valve.<key>") when the annulus does not wind once about the axis ("valve.annulus") or
-/// a leaflet would lean past the axis ("valve.opening_angle_degrees").
+/// ("generator.<key>") when the annulus does not wind once about the axis ("generator.annulus") or
+/// a leaflet would lean past the axis ("generator.opening_angle_degrees").
 ValveModel generate_mitral_valve(const AnnulusCurve& curve, const Vec3& tip_anterolateral,
                                  const Vec3& tip_posteromedial, const ValveFrame& frame,
                                  const MitralValveParameters& parameters, std::string name);

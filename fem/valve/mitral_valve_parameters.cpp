@@ -11,7 +11,7 @@
 namespace valveplan::fem {
 namespace {
 
-std::string key(const char* member) { return std::string("valve.") + member; }
+std::string key(const char* member) { return std::string("generator.") + member; }
 
 template <typename T>
 std::string got(T value) {

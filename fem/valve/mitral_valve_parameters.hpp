@@ -2,7 +2,7 @@
 // the leaflet height profile (anterior leaflet, P1-P3 scallops, commissural leaflets), the
 // open reference shape, the mesh resolution, the papillary tips and the chordae. One plain
 // struct; every member gives its unit and default, and validate() rejects out-of-range
-// values with a ConfigError naming the key ("valve.<member>").
+// values with a ConfigError naming the key ("generator.<member>").
 //
 // The defaults describe a normal adult valve near the lower end of the usual ranges:
 // anteroposterior 28 mm, intercommissural 34 mm, saddle height 12 % of the intercommissural
@@ -107,7 +107,7 @@ struct MitralValveParameters {
   /// reference length. Default 5 (DESIGN.md §2).
   double chord_slack = 5.0;
 
-  /// Throws ConfigError("valve.<member>", allowed range) for the first bad value.
+  /// Throws ConfigError("generator.<member>", allowed range) for the first bad value.
   void validate() const;
 };
 

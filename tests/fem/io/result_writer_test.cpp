@@ -275,7 +275,7 @@ class ResultWriterTest : public ::testing::Test {
   Mesh mesh_;
   Scenario scenario_;
   SimulationResult result_;
-  const std::string scenario_text_ = "mesh = \"valve.inp\"\n# provenance check\n";
+  const std::string scenario_text_ = "mesh = \"generator.inp\"\n# provenance check\n";
 };
 
 TEST_F(ResultWriterTest, WritesExactlyTheThreeFilesAndNoTemporaries) {

@@ -111,7 +111,7 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
   EXPECT_EQ(s.boundaries[1].curve, "close");
 
   ASSERT_TRUE(s.pressure.has_value());
-  EXPECT_NEAR(s.pressure->value_kpa, 13.3322, 1e-12);
+  EXPECT_NEAR(s.pressure->value_kpa, 13.332236842105263, 1e-12);
   EXPECT_EQ(s.pressure->surface, "leaflets");
   EXPECT_TRUE(s.pressure->reverse);
   EXPECT_EQ(s.pressure->curve, "close");
@@ -153,8 +153,8 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
 }
 
 TEST(ScenarioReader, MinimalFileGetsTheDocumentedDefaults) {
-  const Scenario s = parse_scenario("mesh = \"valve.vtk\"\n", "scenario.toml");
-  EXPECT_EQ(s.mesh, std::filesystem::path("valve.vtk"));
+  const Scenario s = parse_scenario("mesh = \"generator.vtk\"\n", "scenario.toml");
+  EXPECT_EQ(s.mesh, std::filesystem::path("generator.vtk"));
   EXPECT_DOUBLE_EQ(s.thickness, 0.396);
   EXPECT_EQ(s.material.type, "lee-sacks");
   EXPECT_DOUBLE_EQ(s.material.c1_kpa, 2968.4);

@@ -93,7 +93,7 @@ TEST(LeafletLayout, TooWideCommissuresAreAConfigError) {
     LeafletLayout(40.0, 60.0, parameters);
     FAIL() << "no ConfigError";
   } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "valve.commissural_width");
+    EXPECT_EQ(error.key(), "generator.commissural_width");
   }
 }
 

@@ -396,22 +396,22 @@ TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   };
   MitralValveParameters parameters;
   parameters.anterior_height = -1.0;
-  EXPECT_EQ(key_of(parameters), "valve.anterior_height");
+  EXPECT_EQ(key_of(parameters), "generator.anterior_height");
   parameters = {};
   parameters.indentation_height = 8.0;  // above the commissural height 7.5
-  EXPECT_EQ(key_of(parameters), "valve.commissural_height");
+  EXPECT_EQ(key_of(parameters), "generator.commissural_height");
   parameters = {};
   parameters.circumferential_divisions = 10;
-  EXPECT_EQ(key_of(parameters), "valve.circumferential_divisions");
+  EXPECT_EQ(key_of(parameters), "generator.circumferential_divisions");
   parameters = {};
   parameters.commissural_width = 30.0;
-  EXPECT_EQ(key_of(parameters), "valve.commissural_width");
+  EXPECT_EQ(key_of(parameters), "generator.commissural_width");
   parameters = {};
   parameters.opening_angle_degrees = 70.0;  // the anterior leaflet would cross the axis
-  EXPECT_EQ(key_of(parameters), "valve.opening_angle_degrees");
+  EXPECT_EQ(key_of(parameters), "generator.opening_angle_degrees");
   parameters = {};
   parameters.mesh_size = 0.0;
-  EXPECT_EQ(key_of(parameters), "valve.mesh_size");
+  EXPECT_EQ(key_of(parameters), "generator.mesh_size");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "fem/terms/anchor_spring_term.hpp"
 #include "fem/terms/spring_term.hpp"
 #include "tests/support/shell_patch_meshes.hpp"
 #include "tests/support/term_cases.hpp"
@@ -89,6 +90,17 @@ std::vector<TermCase> spring_term_cases() {
                             std::make_shared<fem::SpringTerm>(mesh, all, chord), mesh, rng));
   cases.push_back(make_case("Spring_MixedLawsAndRestLengths",
                             std::make_shared<fem::SpringTerm>(mesh, all, mixed), mesh, rng));
+
+  // Anchor springs (compliant annulus): anchors off the reference, unequal stiffnesses.
+  std::vector<fem::Anchor> anchors;
+  for (int node : {0, 2, 5})
+    anchors.push_back({node, mesh.nodes[node] + fem::Vec3(0.1 * node, -0.2, 0.3),
+                       0.3 + 0.1 * node});
+  TermCase anchor_case;
+  anchor_case.name = "Spring_Anchors";
+  anchor_case.term = std::make_shared<fem::AnchorSpringTerm>(anchors);
+  anchor_case.states = candidate_states(mesh, rng);
+  cases.push_back(std::move(anchor_case));
   return cases;
 }
 

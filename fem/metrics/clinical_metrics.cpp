@@ -1,0 +1,66 @@
+// The clinical metrics of a valve state (see the header).
+#include "fem/metrics/clinical_metrics.hpp"
+
+#include <chrono>
+
+#include "fem/metrics/leaflet_surface.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
+                                 const std::vector<double>& stress_kpa,
+                                 const std::vector<double>& strain, const ContactTerm* contact,
+                                 const ClinicalMetricsOptions& options) {
+  VP_CHECK(stress_kpa.size() == mesh.shells.size() && strain.size() == mesh.shells.size(),
+           "one S1 and E1 value per shell expected");
+  ClinicalMetrics metrics;
+  auto start = std::chrono::steady_clock::now();
+  metrics.roa = regurgitant_orifice_area(mesh, x, options.leaflet_shells, options.annulus_loop,
+                                         options.thickness, options.roa);
+  metrics.roa_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  if (contact) {
+    metrics.contact = contact_area_map(mesh, *contact, x, options.contact);
+  } else {
+    metrics.contact.element_contact_fraction.assign(mesh.shells.size(), 0.0);
+    metrics.contact.element_pressure_kpa.assign(mesh.shells.size(), 0.0);
+  }
+  metrics.contact_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  std::vector<double> areas;
+  if (options.statistics.area_weighted) {
+    areas.assign(mesh.shells.size(), 0.0);
+    for (int e : options.leaflet_shells) areas[e] = shell_area(mesh, x, e);
+    for (const auto& [name, shells] : options.regions)
+      for (int e : shells)
+        if (e >= 0 && e < static_cast<int>(areas.size())) areas[e] = shell_area(mesh, x, e);
+  }
+  metrics.first_principal_strain = shell_field_statistics(strain, areas, options.leaflet_shells,
+                                                          options.regions, options.statistics);
+  metrics.first_principal_stress_kpa = shell_field_statistics(
+      stress_kpa, areas, options.leaflet_shells, options.regions, options.statistics);
+  StatisticsOptions p95 = options.statistics;
+  p95.percentile = 95.0;
+  metrics.e1_p95 = options.statistics.percentile == 95.0
+                       ? metrics.first_principal_strain.all.percentile_value
+                       : shell_field_statistics(strain, areas, options.leaflet_shells, {}, p95)
+                             .all.percentile_value;
+  metrics.s1_p95_kpa = options.statistics.percentile == 95.0
+                           ? metrics.first_principal_stress_kpa.all.percentile_value
+                           : shell_field_statistics(stress_kpa, areas, options.leaflet_shells, {},
+                                                    p95)
+                                 .all.percentile_value;
+  metrics.statistics_seconds = seconds_since(start);
+  return metrics;
+}
+
+}  // namespace valveplan::fem

@@ -1,0 +1,49 @@
+// The clinical metrics of one converged valve state (DESIGN.md §5), in one call: ROA by
+// shrink-wrap and ray casting from the annulus loop, CA from the leaflet-leaflet contact
+// tractions with its per-element map, and the E1 / S1 statistics (percentile, mean, max)
+// over the leaflets and per region. Each metric is timed (the benchmark reports them).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fem/core/mesh.hpp"
+#include "fem/metrics/contact_area_map.hpp"
+#include "fem/metrics/field_statistics.hpp"
+#include "fem/metrics/regurgitant_orifice_area.hpp"
+
+namespace valveplan::fem {
+
+struct ClinicalMetricsOptions {
+  std::vector<int> annulus_loop;    ///< annulus node indices in loop order
+  std::vector<int> leaflet_shells;  ///< shells the ROA and the statistics cover
+  std::map<std::string, std::vector<int>> regions;  ///< per-region statistics (name -> shells)
+  double thickness = 0.396;         ///< leaflet thickness h [mm] (the ROA's thickened solid)
+  RoaOptions roa;
+  ContactAreaOptions contact;
+  StatisticsOptions statistics;     ///< percentile (95: the paper's) and weighting
+};
+
+struct ClinicalMetrics {
+  RoaResult roa;                       ///< ROA [cm^2] and its regions
+  ContactAreaResult contact;           ///< CA (both faces) and the per-element map
+  RegionalSummary first_principal_strain;      ///< E1 [-] at the options' percentile
+  RegionalSummary first_principal_stress_kpa;  ///< S1 [kPa]
+  double e1_p95 = 0.0;      ///< 95th percentile of E1 over the leaflets [-]
+  double s1_p95_kpa = 0.0;  ///< 95th percentile of S1 [kPa]
+  double roa_seconds = 0.0;
+  double contact_seconds = 0.0;
+  double statistics_seconds = 0.0;
+};
+
+/// The metrics at state x (3 DOFs per mesh node first). `stress_kpa` and `strain` hold S1
+/// and E1 per mesh shell (NaN where inadmissible); `contact` may be null (then CA = 0 and
+/// the map is all zeros). Throws ConfigError for bad options (roa.*, contact_area.*,
+/// statistics.*).
+ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
+                                 const std::vector<double>& stress_kpa,
+                                 const std::vector<double>& strain, const ContactTerm* contact,
+                                 const ClinicalMetricsOptions& options);
+
+}  // namespace valveplan::fem
