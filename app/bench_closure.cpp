@@ -13,7 +13,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "fem/solver/model_builder.hpp"
+#include "fem/io/scenario_reader.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
 
@@ -42,69 +42,63 @@ int main(int argc, char** argv) {
     if (key == "--rounds") rounds = std::stoi(value);
     if (key == "--log") log = value == "on";
   }
-  Scenario scenario;
-  ValveSpec spec;
-  spec.source = valve_name;
-  spec.builtin = true;
-  spec.generator.mesh_size = mesh_size;
-  scenario.valve = spec;
-  scenario.contact.enabled = true;
-  scenario.metrics.enabled = true;
-  scenario.steps.emplace_back();
+  // The scenario a user would write, read by the same reader.
+  Scenario scenario =
+      parse_scenario("valve = \"" + valve_name + "\"\n[generator]\nmesh_size = " +
+                         std::to_string(mesh_size) + "\n",
+                     "bench_closure.toml");
   if (damping >= 0.0) scenario.solver.mass_damping = damping;
   if (increment > 0.0) scenario.steps.back().initial_increment = increment;
-
   const auto start = std::chrono::steady_clock::now();
   const ValveModel valve = load_valve(scenario);
   scenario = complete_valve_scenario(scenario, valve);
   validate_scenario(scenario, valve.mesh);
-  ModelBuild build = build_model(scenario, valve.mesh);
-  if (rounds > 0) build.stepping.max_inertia_rounds = rounds;
-  const double setup = seconds_since(start);
   Timings timings;
-  build.stepping.timings = &timings;
+  SimulationHooks hooks;
+  hooks.timings = &timings;
   if (log)
-    build.stepping.on_attempt = [&](const IncrementRecord& r) {
-      double shortest = 1.0;
-      for (double a : r.newton.step_lengths) shortest = std::min(shortest, a);
-      std::printf("  t %.5f dt %.2e %s: %d Newton (%d rounds), |r| %.2e, shortest step %.2e, "
-                  "%s [%.1f s]\n",
-                  r.time, r.increment, r.accepted ? "accepted" : "CUT", r.iterations, r.rounds,
-                  r.newton.residual, shortest, r.newton.message.c_str(), seconds_since(start));
+    hooks.on_attempt = [&](const IncrementRecord& r) {
+      std::printf("  t %.5f dt %.2e %s: %d Newton (%d rounds), |r| %.2e %s [%.1f s]\n", r.time,
+                  r.increment, r.accepted ? "accepted" : "CUT", r.iterations, r.rounds,
+                  r.newton.residual, r.newton.message.c_str(), seconds_since(start));
       std::fflush(stdout);
     };
-  SolverWorkspace workspace;
-  workspace.linear_solver.set_timings(&timings);
-  double time = 0.0;
-  VectorXd y = build.model->free_part(build.model->reference());
-  int iterations = 0, increments = 0, failed = 0;
-  bool converged = true;
-  for (const StepDefinition& step : build.steps) {
-    const StepOutcome outcome =
-        run_step(*build.model, step, build.stepping, &workspace, &time, &y);
-    iterations += outcome.newton_iterations;
-    increments += outcome.accepted_increments;
-    failed += outcome.failed_increments;
-    converged = converged && outcome.converged;
-    if (!outcome.converged) std::printf("  step failed: %s\n", outcome.message.c_str());
-  }
+  // The solver options the scenario cannot set (benchmark experiments).
+  if (rounds > 0) scenario.solver.max_inertia_rounds = rounds;
+  const SimulationResult result = simulate(scenario, valve.mesh, hooks);
   const double wall = seconds_since(start);
+  int increments = 0, failed = 0;
+  for (const StepReport& step : result.steps) {
+    increments += step.increments;
+    failed += step.failed_increments;
+  }
+  const bool converged = result.converged;
+  if (!converged) std::printf("  %s\n", result.message.c_str());
   std::printf(
-      "closure of %s (mesh size %.2f mm): %d nodes, %d shells, %d chords, %d free DOFs, "
-      "%d thread(s)\n",
+      "closure of %s (mesh size %.2f mm): %d nodes, %d shells, %d chords, %d thread(s)\n",
       valve_name.c_str(), mesh_size, valve.mesh.node_count(),
       static_cast<int>(valve.mesh.shells.size()), static_cast<int>(valve.mesh.springs.size()),
-      build.model->free_count(), omp_get_max_threads());
-  std::printf("  %s  wall %.2f s (setup %.2f s)  increments %d (+%d cut back)  Newton %d\n",
-              converged ? "converged" : "FAILED", wall, setup, increments, failed, iterations);
+      omp_get_max_threads());
+  std::printf("  %s  wall %.2f s (simulation %.2f s)  increments %d (+%d cut back)  Newton %d\n",
+              converged ? "converged" : "FAILED", wall, result.wall_seconds, increments, failed,
+              result.newton_iterations);
+  const double solve = result.wall_seconds;
   std::printf("  shares:");
   for (const auto& [name, seconds] : timings.term_seconds)
-    std::printf(" %s %.0f%%", name.c_str(), 100.0 * seconds / wall);
+    std::printf(" %s %.0f%%", name.c_str(), 100.0 * seconds / solve);
   std::printf(
       " | step limit (contact search) %.0f%% | sparse assembly %.0f%% | factorization %.0f%% "
       "(%d) | solves %.0f%% | %d evaluations\n",
-      100.0 * timings.step_limit_seconds / wall, 100.0 * timings.sparse_assembly_seconds / wall,
-      100.0 * timings.factorization_seconds / wall, timings.factorizations,
-      100.0 * timings.solve_seconds / wall, timings.evaluations);
+      100.0 * timings.step_limit_seconds / solve, 100.0 * timings.sparse_assembly_seconds / solve,
+      100.0 * timings.factorization_seconds / solve, timings.factorizations,
+      100.0 * timings.solve_seconds / solve, timings.evaluations);
+  if (!result.metrics.empty()) {
+    const ClinicalMetrics& m = result.metrics.back();
+    std::printf(
+        "  metrics: ROA %.4f cm^2 (%zu regions, %.2f s) | CA %.4f cm^2 both faces (%.3f s) | "
+        "E1 p95 %.4f | S1 p95 %.1f kPa (%.3f s)\n",
+        m.roa.area_cm2, m.roa.regions.size(), m.roa_seconds, m.contact.area_cm2,
+        m.contact_seconds, m.e1_p95, m.s1_p95_kpa, m.statistics_seconds);
+  }
   return converged ? 0 : 1;
 }

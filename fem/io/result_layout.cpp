@@ -7,6 +7,17 @@ namespace valveplan::fem {
 
 std::string result_paths::step(int k) { return "/steps/" + std::to_string(k); }
 
+const std::vector<double>& element_field_values(const ElementFields& fields, size_t index) {
+  switch (index) {
+    case 0: return fields.first_principal_stress_kpa;
+    case 1: return fields.first_principal_strain;
+    case 2: return fields.contact_fraction;
+    case 3: return fields.contact_pressure_kpa;
+    default: VP_CHECK(false, "no element field " + std::to_string(index));
+  }
+  return fields.first_principal_strain;  // not reached
+}
+
 ResultLayout make_result_layout(const Scenario& scenario, const Mesh& mesh,
                                 const SimulationResult& result) {
   ResultLayout layout;
@@ -20,9 +31,14 @@ ResultLayout make_result_layout(const Scenario& scenario, const Mesh& mesh,
     if (k < static_cast<int>(result.fields.size())) {
       const ElementFields& f = result.fields[k];
       const size_t shells = mesh.shells.size();
-      fields = f.first_principal_stress_kpa.size() == shells &&
-               f.first_principal_strain.size() == shells;
-      VP_CHECK(fields || (f.first_principal_stress_kpa.empty() && f.first_principal_strain.empty()),
+      bool all_empty = true;
+      fields = true;
+      for (size_t i = 0; i < element_field_names.size(); ++i) {
+        const std::vector<double>& values = element_field_values(f, i);
+        fields = fields && values.size() == shells;
+        all_empty = all_empty && values.empty();
+      }
+      VP_CHECK(fields || all_empty,
                "element fields of state " + std::to_string(k) + " do not match the shell count");
     }
     layout.has_fields.push_back(fields);

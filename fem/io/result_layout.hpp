@@ -25,8 +25,12 @@ std::string step(int k);
 }  // namespace result_paths
 
 /// Names of the per-element fields, stored as <step>/quads/<name> and <step>/triangles/<name>.
-inline const std::vector<std::string> element_field_names = {"first_principal_stress_kpa",
-                                                             "first_principal_strain"};
+inline const std::vector<std::string> element_field_names = {
+    "first_principal_stress_kpa", "first_principal_strain", "contact_fraction",
+    "contact_pressure_kpa"};
+
+/// The values of field element_field_names[index] in `fields` (one per shell, or empty).
+const std::vector<double>& element_field_values(const ElementFields& fields, size_t index);
 
 struct ResultLayout {
   std::vector<int> quad_shells;      ///< indices into Mesh::shells of the quads, in order

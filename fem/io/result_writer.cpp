@@ -83,9 +83,9 @@ void write_states(Hdf5Writer& h5, const Mesh& mesh, const SimulationResult& resu
     h5.create_group(step + "/quads");
     h5.create_group(step + "/triangles");
     const ElementFields& fields = result.fields[k];
-    write_element_field(h5, step, element_field_names[0], fields.first_principal_stress_kpa,
-                        layout);
-    write_element_field(h5, step, element_field_names[1], fields.first_principal_strain, layout);
+    for (size_t i = 0; i < element_field_names.size(); ++i)
+      write_element_field(h5, step, element_field_names[i], element_field_values(fields, i),
+                          layout);
   }
 }
 

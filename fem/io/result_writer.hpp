@@ -28,7 +28,9 @@ inline constexpr const char* summary_file_name = "summary.json";
 ///  - /steps (attribute count) and per converged state k = 0, 1, ...: /steps/<k> with
 ///    attributes name, time (pseudo-time), converged; datasets positions N x 3 [mm],
 ///    displacement N x 3 [mm] (x - X); quads/first_principal_stress_kpa M [kPa],
-///    quads/first_principal_strain M [-], and the same under triangles/ (T) — the field
+///    quads/first_principal_strain M [-], quads/contact_fraction M [-] (share of the
+///    element in leaflet contact), quads/contact_pressure_kpa M [kPa], and the same under
+///    triangles/ (T) — the field
 ///    datasets only when the simulation returned fields for that state;
 ///  - /provenance: string dataset scenario (the TOML text), attributes version,
 ///    git_hash, created (UTC), scenario_path, mesh_path.

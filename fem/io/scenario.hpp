@@ -15,6 +15,12 @@
 
 namespace valveplan::fem {
 
+/// Defaults of a valve scenario's solver and step (closure from the open reference):
+/// pseudo-inertia c = 1e-3 N/mm^3 (a 1 mm move of the leaflets costs 1 kPa, 7.5 % of the
+/// systolic pressure) and increments of a quarter of the ramp.
+inline constexpr double valve_mass_damping = 1e-3;
+inline constexpr double valve_initial_increment = 0.25;
+
 /// Pressure conversion [kPa per mmHg] (101.325 kPa / 760 mmHg).
 inline constexpr double kpa_per_mmhg = 0.13332236842105263;
 
@@ -82,6 +88,7 @@ struct SolverSpec {
   double residual_tolerance = 1e-8;  ///< relative to the load scale [-]
   int max_iterations = 30;           ///< Newton iterations per increment
   double mass_damping = 0.0;         ///< rho/dt^2 scale of the pseudo-inertia [N/mm^3]; 0 = off
+  int max_inertia_rounds = 50;       ///< pseudo-inertia rounds per increment before a cut-back
 };
 
 /// Springs tying each node of a set to its reference position (zero rest length), e.g. a

@@ -196,8 +196,7 @@ StepSpec read_step(const TomlTableReader& table, size_t index, double start_time
   return step;
 }
 
-SolverSpec read_solver(const TomlTableReader& table) {
-  SolverSpec solver;
+SolverSpec read_solver(const TomlTableReader& table, SolverSpec solver) {
   solver.residual_tolerance = table.real_in(
       "residual_tolerance", solver.residual_tolerance, [](double v) { return v > 0.0 && v < 1.0; },
       "in (0, 1)");
@@ -209,6 +208,12 @@ SolverSpec read_solver(const TomlTableReader& table) {
   }
   solver.mass_damping =
       table.real_in("mass_damping", solver.mass_damping, non_negative, ">= 0 [N/mm^3]");
+  if (const std::optional<long long> rounds = table.integer("max_inertia_rounds")) {
+    if (*rounds < 1 || *rounds > 10000)
+      table.fail("max_inertia_rounds", "value " + std::to_string(*rounds) +
+                                           " is out of range: must be in [1, 10000]");
+    solver.max_inertia_rounds = static_cast<int>(*rounds);
+  }
   return solver;
 }
 
@@ -398,6 +403,9 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     scenario.valve = spec;
     scenario.contact.enabled = true;
     scenario.metrics.enabled = true;
+    // Closure from the open, unloaded reference: the leaflets swing shut through states
+    // with no tension, which only pseudo-inertia rounds get through (docs/scenario.md).
+    scenario.solver.mass_damping = valve_mass_damping;
   } else {
     for (const char* key : {"landmarks", "generator", "annulus"})
       reject(root, key, "without valve = ... (a bare mesh has no valve to generate or support)");
@@ -465,11 +473,17 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     start_time = step.end_time;
     scenario.steps.push_back(std::move(step));
   }
-  if (scenario.steps.empty()) scenario.steps.push_back(StepSpec{});
+  if (scenario.steps.empty()) {
+    scenario.steps.push_back(StepSpec{});
+    if (scenario.valve) scenario.steps.back().initial_increment = valve_initial_increment;
+  }
 
   if (const toml::table* table = root.table("solver"))
-    scenario.solver = read_solver(TomlTableReader(
-        *table, "solver", file_name, {"residual_tolerance", "max_iterations", "mass_damping"}));
+    scenario.solver = read_solver(
+        TomlTableReader(*table, "solver", file_name,
+                        {"residual_tolerance", "max_iterations", "mass_damping",
+                         "max_inertia_rounds"}),
+        scenario.solver);
 
   if (const toml::table* table = root.table("metrics"))
     scenario.metrics = read_metrics(

@@ -2,6 +2,7 @@
 #include "fem/io/summary_writer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fem/io/atomic_file.hpp"
 #include "fem/io/provenance.hpp"
@@ -16,6 +17,58 @@ double max_displacement(const Mesh& mesh, const VectorXd& positions,
   return largest;
 }
 
+namespace {
+
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json field_json(const FieldSummary& field) {
+  return {{"percentile", number_or_null(field.percentile_value)},
+          {"mean", number_or_null(field.mean)},
+          {"max", number_or_null(field.maximum)},
+          {"min", number_or_null(field.minimum)},
+          {"count", field.count}};
+}
+
+nlohmann::json regional_json(const RegionalSummary& summary) {
+  nlohmann::json out = field_json(summary.all);
+  nlohmann::json regions = nlohmann::json::object();
+  for (const auto& [name, field] : summary.regions) regions[name] = field_json(field);
+  out["regions"] = regions;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& spec,
+                            const std::string& step) {
+  using nlohmann::json;
+  json regions = json::array();
+  for (const OrificeRegion& region : metrics.roa.regions)
+    regions.push_back({{"area_cm2", region.area_cm2},
+                       {"centroid_mm", {region.centroid.x(), region.centroid.y(), region.centroid.z()}},
+                       {"cells", region.cell_count}});
+  json contact_surfaces = json::array();
+  return {{"step", step},
+          {"roa", {{"area_cm2", metrics.roa.area_cm2},
+                   {"regions", regions},
+                   {"message", metrics.roa.message},
+                   {"seconds", metrics.roa_seconds}}},
+          {"contact_area", {{"area_cm2", metrics.contact.area_cm2},
+                            {"one_sided_area_cm2", metrics.contact.one_sided_area_cm2},
+                            {"contact_points", metrics.contact.contact_points},
+                            {"pressure_threshold_kpa", spec.contact_pressure_threshold_kpa},
+                            {"seconds", metrics.contact_seconds}}},
+          {"statistics", {{"percentile", spec.percentile},
+                          {"area_weighted", spec.area_weighted},
+                          {"e1", regional_json(metrics.first_principal_strain)},
+                          {"s1_kpa", regional_json(metrics.first_principal_stress_kpa)},
+                          {"seconds", metrics.statistics_seconds}}},
+          {"e1_p95", number_or_null(metrics.e1_p95)},
+          {"s1_p95_kpa", number_or_null(metrics.s1_p95_kpa)}};
+}
+
 nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
                             const SimulationResult& result) {
   using nlohmann::json;
@@ -26,7 +79,8 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
   summary["git_hash"] = program_git_hash();
   summary["created"] = utc_timestamp();
   summary["scenario"] = scenario.source.string();
-  summary["mesh"] = scenario.mesh.string();
+  summary["mesh"] = scenario.valve && scenario.valve->builtin ? scenario.valve->source
+                                                             : scenario.mesh.string();
   int quads = 0;
   for (const ShellElement& shell : mesh.shells) quads += shell.is_quad() ? 1 : 0;
   summary["mesh_counts"] = {{"nodes", mesh.node_count()},
@@ -64,6 +118,21 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
                               : json(nullptr);
   }
   summary["max_displacement_mm"] = displacements;
+  if (scenario.valve) summary["valve"] = scenario.valve->source;
+  if (scenario.metrics.enabled) {
+    const bool has_metrics = !result.metrics.empty() && has_state;
+    const ClinicalMetrics* final_metrics = has_metrics ? &result.metrics.back() : nullptr;
+    summary["roa_cm2"] = final_metrics ? json(final_metrics->roa.area_cm2) : json(nullptr);
+    summary["contact_area_cm2"] =
+        final_metrics ? json(final_metrics->contact.area_cm2) : json(nullptr);
+    summary["e1_p95"] = final_metrics ? json(final_metrics->e1_p95) : json(nullptr);
+    summary["s1_p95_kpa"] = final_metrics ? json(final_metrics->s1_p95_kpa) : json(nullptr);
+    json per_state = json::array();
+    for (size_t k = 0; k < result.metrics.size(); ++k)
+      per_state.push_back(metrics_json(result.metrics[k], scenario.metrics,
+                                       k < result.steps.size() ? result.steps[k].name : ""));
+    summary["metrics"] = per_state;
+  }
   return summary;
 }
 

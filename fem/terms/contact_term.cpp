@@ -314,6 +314,7 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
   if (largest_move == 0.0) return 1.0;
   const double r_out = potential_.parameters().r_out;
   const double eta = step_distance_fraction;
+  const double w_tol = potential_.parameters().w_tol;
   const double search_radius = r_out + largest_move;
   const SpatialHash hash(midpoints, search_radius);
   double alpha = 1.0;
@@ -342,6 +343,10 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
       // (b) crossing of either point's tangent plane near the other point.
       for (const Vec3& normal : {n0[j], n0[i]}) {
         const double g0 = d0.dot(normal);
+        // Only a pair that faces the plane (within the normal test's cone) can tunnel
+        // through it; an oblique pair crossing it moves sideways past the point, and
+        // capping it would stall Newton (the cap shrinks with g0 at every iteration).
+        if (std::abs(g0) < w_tol * r0) continue;
         const double g1 = (d0 + motion).dot(normal);
         if (!((g0 > 0.0 && g1 < 0.0) || (g0 < 0.0 && g1 > 0.0))) continue;
         const double crossing = g0 / (g0 - g1);

@@ -116,6 +116,9 @@ class ContactTerm final : public EnergyTerm {
   ///  (b) if d(t) . n changes sign over the step for n = n_j or n_i (unit normals at x0)
   ///      at a time t_c where |d(t_c)| < R_out, i.e. a point crosses the other point's
   ///      tangent plane near it, the step stops at eta t_c (its normal gap at most halves),
+  ///      for pairs that face that plane at x0 (|d0^ . n| >= w_tol, the normal test's
+  ///      cone; an oblique pair, e.g. a free edge touching a leaflet edge-on, crosses the
+  ///      edge's own tangent plane sideways, and capping it would stall Newton as g0 -> 0),
   /// with eta = step_distance_fraction = 1/2. Tangential sliding at constant gap gets 1.
   /// Pairs that fail the exclusion rules (including the accepted-state normal test) are
   /// not limited. The normals are not rotated along the step, so (b) is a heuristic, not a

@@ -63,7 +63,7 @@ TEST_F(MeshReaderTest, MissingUnknownAndEmptyFilesAreNamed) {
   const InputError missing = read_error(folder_ / "absent.inp");
   EXPECT_EQ(missing.file(), (folder_ / "absent.inp").string());
   EXPECT_NE(std::string(missing.what()).find("does not exist"), std::string::npos);
-  const InputError unknown = read_error(write("generator.stl", "solid\n"));
+  const InputError unknown = read_error(write("valve.stl", "solid\n"));
   EXPECT_NE(std::string(unknown.what()).find("unknown mesh format '.stl'"), std::string::npos);
   const InputError empty = read_error(write("nodes.inp", square_nodes));
   EXPECT_NE(std::string(empty.what()).find("no shell or spring elements"), std::string::npos);

@@ -266,6 +266,8 @@ class ResultWriterTest : public ::testing::Test {
       ElementFields fields;
       fields.first_principal_stress_kpa = {100.0 + k, 200.0 + k, 300.0 + k};
       fields.first_principal_strain = {0.1, 0.2, 0.3};
+      fields.contact_fraction = {0.0, 0.25 * k, 1.0};
+      fields.contact_pressure_kpa = {0.0, 2.0 + k, 13.0};
       result_.fields.push_back(fields);
     }
   }
@@ -275,7 +277,7 @@ class ResultWriterTest : public ::testing::Test {
   Mesh mesh_;
   Scenario scenario_;
   SimulationResult result_;
-  const std::string scenario_text_ = "mesh = \"generator.inp\"\n# provenance check\n";
+  const std::string scenario_text_ = "mesh = \"valve.inp\"\n# provenance check\n";
 };
 
 TEST_F(ResultWriterTest, WritesExactlyTheThreeFilesAndNoTemporaries) {
@@ -328,6 +330,10 @@ TEST_F(ResultWriterTest, StepDatasetsRoundTripWithFieldsSplitByTopology) {
             (std::vector<double>{201.0}));
   EXPECT_EQ(h5.read<double>("/steps/0/quads/first_principal_strain", H5T_NATIVE_DOUBLE),
             (std::vector<double>{0.1, 0.3}));
+  EXPECT_EQ(h5.read<double>("/steps/1/quads/contact_fraction", H5T_NATIVE_DOUBLE),
+            (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(h5.read<double>("/steps/1/triangles/contact_pressure_kpa", H5T_NATIVE_DOUBLE),
+            (std::vector<double>{3.0}));
   EXPECT_EQ(h5.string_dataset("/provenance/scenario"), scenario_text_);
   EXPECT_EQ(h5.string_attribute("/provenance", "mesh_path"), "case/valve.inp");
   EXPECT_FALSE(h5.string_attribute("/provenance", "version").empty());
@@ -388,9 +394,9 @@ int check_xdmf_against_h5(const std::filesystem::path& folder, int expected_stat
 
 TEST_F(ResultWriterTest, XdmfIsWellFormedAndReferencesExistingDatasets) {
   write_results(folder_, scenario_, scenario_text_, mesh_, result_);
-  // Per state: quads (topology, geometry, displacement, 2 fields), triangles (same),
-  // springs (topology, geometry, displacement).
-  EXPECT_EQ(check_xdmf_against_h5(folder_, 2), 2 * (5 + 5 + 3));
+  // Per state: quads (topology, geometry, displacement, 4 fields: S1, E1, contact
+  // fraction and pressure), triangles (same), springs (topology, geometry, displacement).
+  EXPECT_EQ(check_xdmf_against_h5(folder_, 2), 2 * (7 + 7 + 3));
 }
 
 TEST_F(ResultWriterTest, SummaryHoldsStatusStepsAndDisplacementPerSet) {

@@ -153,8 +153,8 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
 }
 
 TEST(ScenarioReader, MinimalFileGetsTheDocumentedDefaults) {
-  const Scenario s = parse_scenario("mesh = \"generator.vtk\"\n", "scenario.toml");
-  EXPECT_EQ(s.mesh, std::filesystem::path("generator.vtk"));
+  const Scenario s = parse_scenario("mesh = \"valve.vtk\"\n", "scenario.toml");
+  EXPECT_EQ(s.mesh, std::filesystem::path("valve.vtk"));
   EXPECT_DOUBLE_EQ(s.thickness, 0.396);
   EXPECT_EQ(s.material.type, "lee-sacks");
   EXPECT_DOUBLE_EQ(s.material.c1_kpa, 2968.4);
@@ -186,6 +186,43 @@ TEST(ScenarioReader, PressureInKpaNeoHookeanAndAbsoluteMeshPath) {
   EXPECT_DOUBLE_EQ(s.steps[1].end_time, 2.0);
 }
 
+TEST(ScenarioReader, ValveLineAloneSelectsTheDefaultClosure) {
+  const Scenario s = parse_scenario("valve = \"builtin:prolapse\"\n", "case/scenario.toml");
+  ASSERT_TRUE(s.valve.has_value());
+  EXPECT_TRUE(s.valve->builtin);
+  EXPECT_EQ(s.valve->source, "builtin:prolapse");
+  EXPECT_TRUE(s.mesh.empty());
+  EXPECT_EQ(s.valve->annulus, AnnulusSupport::pinned);
+  EXPECT_TRUE(s.contact.enabled);
+  EXPECT_TRUE(s.metrics.enabled);
+  EXPECT_FALSE(s.pressure.has_value());  // filled in by complete_valve_scenario
+  EXPECT_DOUBLE_EQ(s.valve->generator.mesh_size, MitralValveParameters{}.mesh_size);
+}
+
+TEST(ScenarioReader, ValveTablesAndAValveFile) {
+  const Scenario s = parse_scenario(
+      "valve = \"builtin:dilated\"\n[generator]\nmesh_size = 0.8\ndilation_percent = 25\n"
+      "circumferential_divisions = 96\n[annulus]\nsupport = \"compliant\"\nstiffness = 0.15\n"
+      "[metrics]\npercentile = 90\nregions = [\"A2\", \"P2\"]\n[contact]\nenabled = false\n",
+      "scenario.toml");
+  ASSERT_TRUE(s.valve.has_value());
+  EXPECT_DOUBLE_EQ(s.valve->generator.mesh_size, 0.8);
+  EXPECT_DOUBLE_EQ(s.valve->generator.dilation_percent, 25.0);
+  EXPECT_EQ(s.valve->generator.circumferential_divisions, 96);
+  EXPECT_EQ(s.valve->annulus, AnnulusSupport::compliant);
+  EXPECT_DOUBLE_EQ(s.valve->annulus_stiffness, 0.15);
+  EXPECT_DOUBLE_EQ(s.metrics.percentile, 90.0);
+  EXPECT_EQ(s.metrics.regions, (std::vector<std::string>{"A2", "P2"}));
+  EXPECT_FALSE(s.contact.enabled);
+
+  const Scenario file = parse_scenario(
+      "valve = \"meshes/mitral.vtk\"\nlandmarks = \"meshes/mitral.toml\"\n", "case/s.toml");
+  ASSERT_TRUE(file.valve.has_value());
+  EXPECT_FALSE(file.valve->builtin);
+  EXPECT_EQ(file.mesh, std::filesystem::path("case/meshes/mitral.vtk"));
+  EXPECT_EQ(file.valve->landmarks, std::filesystem::path("case/meshes/mitral.toml"));
+}
+
 TEST(ScenarioReader, InvalidTomlIsAnInputErrorWithTheLine) {
   try {
     parse_scenario("mesh = \"a.inp\"\nthickness = = 2\n", "bad.toml");
@@ -213,7 +250,8 @@ class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(BadScenarioTest, GivesAConfigErrorNamingTheKey) {
   const BadScenario& bad = GetParam();
-  const std::string text = bad.body.find("mesh") == 0 ? bad.body : "mesh = \"m.inp\"\n" + bad.body;
+  const bool sets_model = bad.body.find("mesh") == 0 || bad.body.find("valve") == 0;
+  const std::string text = sets_model ? bad.body : "mesh = \"m.inp\"\n" + bad.body;
   try {
     parse_scenario(text, "case.toml");
     FAIL() << "expected a ConfigError for\n" << text;
@@ -296,7 +334,33 @@ INSTANTIATE_TEST_SUITE_P(
                     "expected a boolean"},
         BadScenario{"WtolOutOfRange", "[contact]\nw_tol = 1.5\n", "contact.w_tol", "in [0, 1]"},
         BadScenario{"OutputSetListedTwice", "[output]\nnode_sets = [\"a\", \"a\"]\n",
-                    "output.node_sets", "listed twice"}),
+                    "output.node_sets", "listed twice"},
+        BadScenario{"MeshAndValve", "mesh = \"m.inp\"\nvalve = \"builtin:normal\"\n", "valve",
+                    "not both"},
+        BadScenario{"EmptyValve", "valve = \"\"\n", "valve", "must name a built-in valve"},
+        BadScenario{"GeneratorWithoutValve", "[generator]\nmesh_size = 1\n", "generator",
+                    "without valve"},
+        BadScenario{"UnknownGeneratorKey", "valve = \"builtin:normal\"\n[generator]\nmesh = 1\n",
+                    "generator.mesh", "unknown key"},
+        BadScenario{"GeneratorValueOutOfRange",
+                    "valve = \"builtin:normal\"\n[generator]\nanterior_height = -3\n",
+                    "generator.anterior_height", "must be"},
+        BadScenario{"GeneratorForAValveFile",
+                    "valve = \"valve.vtk\"\n[generator]\nmesh_size = 1\n", "generator",
+                    "only for built-in valves"},
+        BadScenario{"LandmarksForABuiltinValve",
+                    "valve = \"builtin:normal\"\nlandmarks = \"l.toml\"\n", "landmarks",
+                    "not used by a built-in valve"},
+        BadScenario{"UnknownAnnulusSupport",
+                    "valve = \"builtin:normal\"\n[annulus]\nsupport = \"floating\"\n",
+                    "annulus.support", "unknown annulus support \"floating\""},
+        BadScenario{"StiffnessOfAPinnedAnnulus",
+                    "valve = \"builtin:normal\"\n[annulus]\nstiffness = 0.3\n",
+                    "annulus.stiffness", "support = \"compliant\""},
+        BadScenario{"PercentileOutOfRange", "[metrics]\npercentile = 101\n",
+                    "metrics.percentile", "in [0, 100]"},
+        BadScenario{"AnchorWithoutNodeSet", "[[anchor]]\nstiffness = 1\n",
+                    "anchor[0].node_set", "required"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return param_info.param.label; });
 
 }  // namespace

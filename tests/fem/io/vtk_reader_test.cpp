@@ -14,7 +14,7 @@ namespace {
 
 MeshSource parse(const std::string& text) {
   std::istringstream input(text);
-  return parse_vtk(input, "generator.vtk");
+  return parse_vtk(input, "valve.vtk");
 }
 
 InputError parse_error(const std::string& text) {
@@ -183,7 +183,7 @@ TEST(VtkReader, CellReferencingMissingPoint) {
   const InputError error = parse_error(
       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
       "POLYGONS 2 8\n3 0 1 2\n3 0 1 3\n");
-  EXPECT_EQ(error.file(), "generator.vtk");
+  EXPECT_EQ(error.file(), "valve.vtk");
   EXPECT_EQ(error.line(), 9);
   EXPECT_NE(std::string(error.what()).find("cell 2 references point 3"), std::string::npos);
 }
