@@ -25,6 +25,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED CONFIG)
+find_package(ZLIB REQUIRED)
 
 # Warnings for project targets only.
 add_library(valveplan_warnings INTERFACE)

@@ -16,4 +16,4 @@ target_compile_definitions(valveplan_fem PUBLIC ${HDF5_DEFINITIONS}
 target_link_libraries(valveplan_fem
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX SuiteSparse::CHOLMOD SuiteSparse::UMFPACK
          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
-  PRIVATE valveplan_warnings)
+  PRIVATE pugixml::pugixml ZLIB::ZLIB valveplan_warnings)

@@ -10,10 +10,10 @@ namespace valveplan::fem {
 namespace {
 
 [[noreturn]] void degenerate(const MeshSource& source, const SourceEntity& element,
-                             const std::string& why) {
-  throw InputError(
-      source.file.string(), element.line,
-      source.element_word + " " + std::to_string(element.id) + " is degenerate: " + why);
+                             const std::string& why, bool spring = false) {
+  throw InputError(source.file.string(), element.line,
+                   (spring ? source.spring_name() : source.element_word) + " " +
+                       std::to_string(element.id) + " is degenerate: " + why);
 }
 
 void check_shell(const MeshSource& source, int index) {
@@ -56,12 +56,12 @@ void check_spring(const MeshSource& source, int index) {
   const std::array<int, 2>& spring = source.mesh.springs[index];
   const SourceEntity& where = source.springs[index];
   if (spring[0] == spring[1])
-    degenerate(source, where, "repeated node " + std::to_string(source.nodes[spring[0]].id));
+    degenerate(source, where, "repeated node " + std::to_string(source.nodes[spring[0]].id), true);
   const double length = (source.mesh.nodes[spring[1]] - source.mesh.nodes[spring[0]]).norm();
   const double scale =
       std::max(source.mesh.nodes[spring[0]].norm(), source.mesh.nodes[spring[1]].norm());
   if (length <= degeneracy_tolerance * std::max(scale, 1.0))
-    degenerate(source, where, "zero length");
+    degenerate(source, where, "zero length", true);
 }
 
 }  // namespace

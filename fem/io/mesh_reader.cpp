@@ -5,9 +5,11 @@
 
 #include "fem/core/check.hpp"
 #include "fem/io/abaqus_reader.hpp"
+#include "fem/io/febio_reader.hpp"
 #include "fem/io/mesh_checks.hpp"
 #include "fem/io/text_parsing.hpp"
 #include "fem/io/vtk_reader.hpp"
+#include "fem/io/vtp_reader.hpp"
 
 namespace valveplan::fem {
 
@@ -23,10 +25,15 @@ MeshSource read_mesh_source(const std::filesystem::path& file) {
     source = read_abaqus(file);
   } else if (extension == ".vtk") {
     source = read_vtk(file);
+  } else if (extension == ".vtp") {
+    source = read_vtp(file);
+  } else if (extension == ".feb") {
+    source = read_febio(file).source;
   } else {
     throw InputError(file.string(), 0,
                      "unknown mesh format '" + file.extension().string() +
-                         "' (supported: .inp Abaqus, .vtk legacy VTK ASCII)");
+                         "' (supported: .inp Abaqus, .vtk legacy VTK ASCII, .vtp VTK XML "
+                         "PolyData, .feb FEBio)");
   }
   if (source.mesh.shells.empty() && source.mesh.springs.empty())
     throw InputError(file.string(), 0, "no shell or spring elements in the mesh file");

@@ -1,5 +1,6 @@
 // Entry point for reading a mesh file of any supported format: dispatches on the file
-// extension to the Abaqus or VTK reader, then runs the degenerate-element checks.
+// extension to the Abaqus, legacy VTK, VTK XML PolyData or FEBio reader, then runs the
+// degenerate-element checks.
 #pragma once
 
 #include <filesystem>
@@ -9,8 +10,9 @@
 namespace valveplan::fem {
 
 /// Reads `file` by extension (case-insensitive): ".inp" Abaqus (read_abaqus), ".vtk"
-/// legacy VTK ASCII (read_vtk); then check_elements(). Throws InputError naming the file
-/// (and line) when the file is missing, unreadable, of an unknown extension, malformed,
+/// legacy VTK ASCII (read_vtk), ".vtp" VTK XML PolyData (read_vtp), ".feb" FEBio
+/// (read_febio; its spring laws are dropped here); then check_elements(). Throws
+/// InputError naming the file (and line) when the file is missing, unreadable, of an unknown extension, malformed,
 /// or has a degenerate element.
 MeshSource read_mesh_source(const std::filesystem::path& file);
 

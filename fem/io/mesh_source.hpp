@@ -13,7 +13,7 @@ namespace valveplan::fem {
 
 /// The origin, in the file, of one node or element.
 struct SourceEntity {
-  long long id = 0;  ///< id as written in the file (Abaqus label; VTK: 1-based index)
+  long long id = 0;  ///< id as written in the file (Abaqus, FEBio label; VTK: 1-based index)
   int line = 0;      ///< 1-based line of the definition (0 = unknown)
 };
 
@@ -26,8 +26,14 @@ struct MeshSource {
   std::vector<SourceEntity> nodes;
   std::vector<SourceEntity> shells;
   std::vector<SourceEntity> springs;
-  /// How elements are called in messages: "element" (Abaqus), "cell" (VTK).
+  /// How elements are called in messages: "element" (Abaqus, FEBio), "cell" (VTK).
   std::string element_word = "element";
+  /// How springs are called when it differs from element_word (FEBio discrete elements:
+  /// "discrete element"); empty = element_word.
+  std::string spring_word;
+
+  /// The word for springs in messages: spring_word, or element_word when it is empty.
+  const std::string& spring_name() const { return spring_word.empty() ? element_word : spring_word; }
 };
 
 }  // namespace valveplan::fem

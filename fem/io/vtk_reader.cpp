@@ -3,6 +3,7 @@
 // and turned into the mesh at the end, when the point and cell counts are known.
 #include "fem/io/vtk_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -393,6 +394,9 @@ MeshSource VtkParser::build(const std::filesystem::path& file) const {
     std::vector<int> members;
     for (size_t i = 0; i < array.values.size(); ++i)
       if (array.values[i] != 0.0) members.push_back(static_cast<int>(i));
+    // Ordered by value (ties in point order): 1, 2, 3, ... along a loop keep its order.
+    std::stable_sort(members.begin(), members.end(),
+                     [&](int a, int b) { return array.values[a] < array.values[b]; });
     if (!members.empty()) mesh.node_sets[array.name] = std::move(members);
   }
 

@@ -18,7 +18,8 @@ namespace valveplan::fem {
 ///    points (shells); 3 line, 4 polyline (springs); 1, 2 vertices (ignored); any other
 ///    type is rejected.
 ///  - POINT_DATA: every one-component array (SCALARS, or an array of a FIELD) named N
-///    defines node set N = the points where it is non-zero (no set when all are zero).
+///    defines node set N = the points where it is non-zero (no set when all are zero),
+///    ordered by increasing value (ties in point order: a 0/1 flag keeps point order).
 ///    VECTORS, NORMALS, TENSORS, ... and multi-component arrays are skipped.
 ///  - CELL_DATA: every one-component array N of an integer type, or of a real type whose
 ///    values are all whole numbers, defines for each distinct non-zero value v the set
