@@ -14,6 +14,12 @@
 namespace valveplan::fem {
 
 MeshSource read_mesh_source(const std::filesystem::path& file) {
+  return read_mesh_source(file, nullptr);
+}
+
+MeshSource read_mesh_source(const std::filesystem::path& file,
+                            std::map<std::string, FebioSpringLaw>* spring_laws) {
+  if (spring_laws) spring_laws->clear();
   std::error_code error;
   if (!std::filesystem::exists(file, error))
     throw InputError(file.string(), 0, "mesh file does not exist");
@@ -28,7 +34,9 @@ MeshSource read_mesh_source(const std::filesystem::path& file) {
   } else if (extension == ".vtp") {
     source = read_vtp(file);
   } else if (extension == ".feb") {
-    source = read_febio(file).source;
+    FebioMesh febio = read_febio(file);
+    source = std::move(febio.source);
+    if (spring_laws) *spring_laws = std::move(febio.spring_laws);
   } else {
     throw InputError(file.string(), 0,
                      "unknown mesh format '" + file.extension().string() +

@@ -4,7 +4,10 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 
+#include "fem/io/febio_reader.hpp"
 #include "fem/io/mesh_source.hpp"
 
 namespace valveplan::fem {
@@ -15,6 +18,11 @@ namespace valveplan::fem {
 /// InputError naming the file (and line) when the file is missing, unreadable, of an unknown extension, malformed,
 /// or has a degenerate element.
 MeshSource read_mesh_source(const std::filesystem::path& file);
+
+/// As above; also returns an FEBio file's spring laws in *spring_laws (cleared for the
+/// other formats; may be null).
+MeshSource read_mesh_source(const std::filesystem::path& file,
+                            std::map<std::string, FebioSpringLaw>* spring_laws);
 
 /// read_mesh_source(file).mesh.
 Mesh read_mesh(const std::filesystem::path& file);

@@ -5,6 +5,10 @@
 
 namespace valveplan::fem {
 
+std::string_view valve_kind_name(ValveKind kind) {
+  return kind == ValveKind::mitral ? "mitral" : "tricuspid";
+}
+
 int ValveModel::leaflet_node(int i, int j) const {
   const int n = circumferential_divisions;
   VP_CHECK(n > 0 && j >= 0 && j <= radial_divisions, "grid node out of range");

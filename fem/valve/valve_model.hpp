@@ -26,6 +26,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fem/core/mesh.hpp"
@@ -35,19 +36,32 @@
 
 namespace valveplan::fem {
 
+/// Which atrioventricular valve a model is: two leaflets (anterior, posterior, and the
+/// commissural ones) or three (anterior, posterior, septal).
+enum class ValveKind { mitral, tricuspid };
+
+/// "mitral" or "tricuspid".
+std::string_view valve_kind_name(ValveKind kind);
+
 struct ValveModel {
   std::string name;  ///< "builtin:normal", "builtin:prolapse", "builtin:dilated", or the source
+  ValveKind kind = ValveKind::mitral;
   Mesh mesh;
   ValveLandmarks landmarks;
   /// Stiffness f_s of each chord group [N/mm], keyed by the group's spring set name (every
-  /// spring set but "chordae").
+  /// spring set but "chordae"; an imported valve without chord groups has the one group
+  /// "chordae", see valve_import.hpp). The groups partition the chordae.
   std::map<std::string, double> chord_stiffness;
   /// Slack delta of each chord group's tension-only law [mm], keyed as chord_stiffness;
   /// the rest length of each chord is its reference length.
   std::map<std::string, double> chord_slack;
-  int circumferential_divisions = 0;  ///< N: annulus nodes (and leaflet element columns)
+  /// N: annulus nodes (and leaflet element columns). 0 for an imported valve whose mesh
+  /// is not laid out as the generator's grid (then leaflet_node/leaflet_shell must not be
+  /// called).
+  int circumferential_divisions = 0;
   int radial_divisions = 0;           ///< M: element rows from the annulus to the free edge
-  MitralValveParameters parameters;   ///< the parameters the valve was generated with
+  /// The parameters the valve was generated with (defaults for an imported valve).
+  MitralValveParameters parameters;
 
   /// Index of leaflet grid node (i, j), i taken modulo N, 0 <= j <= M.
   int leaflet_node(int i, int j) const;
