@@ -17,6 +17,19 @@ void write_id_list(std::ostream& out, const std::vector<int>& ids, int offset) {
   }
 }
 
+/// A set name as an option value: quoted when it holds blanks; commas, quotes and line
+/// breaks cannot be written (the reader splits options at commas).
+std::string set_name(const std::string& name) {
+  bool blank = false;
+  for (char c : name) {
+    if (c == ',' || c == '"' || c == '\n' || c == '\r')
+      throw OutputError("cannot write set '" + name +
+                        "' to Abaqus: names must not contain commas, quotes or line breaks");
+    blank = blank || c == ' ' || c == '\t';
+  }
+  return blank ? "\"" + name + "\"" : name;
+}
+
 }  // namespace
 
 void write_abaqus(const Mesh& mesh, std::ostream& out) {
@@ -52,17 +65,17 @@ void write_abaqus(const Mesh& mesh, std::ostream& out) {
   }
   for (const auto& [name, nodes] : mesh.node_sets) {
     if (nodes.empty()) continue;
-    out << "*NSET, NSET=" << name << "\n";
+    out << "*NSET, NSET=" << set_name(name) << "\n";
     write_id_list(out, nodes, 1);
   }
   for (const auto& [name, shells] : mesh.shell_sets) {
     if (shells.empty()) continue;
-    out << "*ELSET, ELSET=" << name << "\n";
+    out << "*ELSET, ELSET=" << set_name(name) << "\n";
     write_id_list(out, shells, 1);
   }
   for (const auto& [name, springs] : mesh.spring_sets) {
     if (springs.empty()) continue;
-    out << "*ELSET, ELSET=" << name << "\n";
+    out << "*ELSET, ELSET=" << set_name(name) << "\n";
     write_id_list(out, springs, spring_offset);
   }
 }

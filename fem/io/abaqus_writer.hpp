@@ -10,7 +10,8 @@
 
 namespace valveplan::fem {
 
-/// Writes the mesh to a stream (full precision coordinates).
+/// Writes the mesh to a stream (full precision coordinates). Set names with blanks are
+/// quoted; a name with a comma, quote or line break throws OutputError.
 void write_abaqus(const Mesh& mesh, std::ostream& out);
 /// Writes the mesh to a file atomically; throws OutputError when it cannot be written.
 void write_abaqus(const Mesh& mesh, const std::filesystem::path& file);

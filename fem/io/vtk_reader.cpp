@@ -404,10 +404,12 @@ MeshSource VtkParser::build(const std::filesystem::path& file) const {
     bool whole = true;
     for (double v : array.values) whole = whole && v == std::round(v) && std::abs(v) < 1e15;
     if (!array.integer_type && !whole) continue;
+    // "set:N" is a membership flag: its non-zero cells form set N itself.
+    const bool flag = array.name.rfind("set:", 0) == 0 && array.name.size() > 4;
     for (size_t c = 0; c < array.values.size(); ++c) {
       const long long value = static_cast<long long>(std::llround(array.values[c]));
       if (value == 0) continue;
-      const std::string set = array.name + "=" + std::to_string(value);
+      const std::string set = flag ? array.name.substr(4) : array.name + "=" + std::to_string(value);
       for (int e : targets[c].shells) mesh.shell_sets[set].push_back(e);
       for (int s : targets[c].springs) mesh.spring_sets[set].push_back(s);
     }

@@ -23,7 +23,9 @@ namespace valveplan::fem {
 ///    VECTORS, NORMALS, TENSORS, ... and multi-component arrays are skipped.
 ///  - CELL_DATA: every one-component array N of an integer type, or of a real type whose
 ///    values are all whole numbers, defines for each distinct non-zero value v the set
-///    "N=v" of its cells: shells go to Mesh::shell_sets, springs to Mesh::spring_sets.
+///    "N=v" of its cells: shells go to Mesh::shell_sets, springs to Mesh::spring_sets. An
+///    array named "set:S" is a membership flag instead: its non-zero cells form set S
+///    (what write_vtk writes for every shell and spring set).
 ///    Cell order is VTK's: VERTICES, LINES, POLYGONS for POLYDATA; CELLS order otherwise.
 /// Elements are named in messages as "cell k", k the 1-based index in that cell order.
 /// Throws InputError(file, line, ...) for: unreadable file, BINARY files, unsupported

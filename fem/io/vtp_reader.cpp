@@ -318,10 +318,13 @@ class VtpParser {
         for (double v : array.values) integral = integral && v == std::round(v) && std::abs(v) < 1e15;
       }
       if (!integral) continue;
+      // "set:N" is a membership flag: its non-zero cells form set N itself.
+      const bool flag = array.name.rfind("set:", 0) == 0 && array.name.size() > 4;
       for (long long c = 0; c < count; ++c) {
         const long long value = std::llround(array.values[c]);
         if (value == 0) continue;
-        const std::string set = array.name + "=" + std::to_string(value);
+        const std::string set =
+            flag ? array.name.substr(4) : array.name + "=" + std::to_string(value);
         for (int e : (*targets)[c].shells) out_.mesh.shell_sets[set].push_back(e);
         for (int s : (*targets)[c].springs) out_.mesh.spring_sets[set].push_back(s);
       }

@@ -26,7 +26,8 @@ namespace valveplan::fem {
 ///    array holding 1, 2, 3, ... along a loop keeps the loop order.
 ///  - <CellData>: every one-component array N of an integer type, or of a real type whose
 ///    values are all whole, defines for each distinct non-zero value v the set "N=v" of
-///    its cells (shells to Mesh::shell_sets, springs to Mesh::spring_sets).
+///    its cells (shells to Mesh::shell_sets, springs to Mesh::spring_sets); an array named
+///    "set:S" is a membership flag: its non-zero cells form set S.
 /// Node ids (in messages and side files) are 1-based point numbers over all pieces. Lines
 /// in messages are those of the number (ASCII arrays) or of the <DataArray> (binary data).
 /// Throws InputError(file, line, ...) for: unreadable file, malformed XML, a file that is

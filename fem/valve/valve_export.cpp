@@ -1,0 +1,77 @@
+// Valve export (see the header).
+#include "fem/valve/valve_export.hpp"
+
+#include "fem/core/check.hpp"
+#include "fem/io/abaqus_writer.hpp"
+#include "fem/io/atomic_file.hpp"
+#include "fem/io/vtk_writer.hpp"
+#include "fem/valve/valve_side_file.hpp"
+
+namespace valveplan::fem {
+
+ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
+  if (scenario.steps.size() > 1)
+    throw ConfigError("steps", "the FEBio export writes one step; the scenario has " +
+                                   std::to_string(scenario.steps.size()));
+  ValveFebioOptions options;
+  options.thickness = scenario.thickness;
+  options.material = scenario.material;
+  options.pressure = scenario.pressure;
+  options.contact = scenario.contact;
+  options.pin_annulus = false;
+  options.pin_papillary = false;
+  options.boundaries = scenario.boundaries;
+  options.curves = scenario.curves;
+  if (!scenario.steps.empty()) options.step = scenario.steps.front();
+  options.solver = scenario.solver;
+  return options;
+}
+
+FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options) {
+  const Mesh& mesh = valve.mesh;
+  FebioExport model;
+  model.title = "ValvePlan valve '" + valve.name + "' (" + std::string(valve_kind_name(valve.kind)) +
+                ")";
+  model.thickness = options.thickness;
+  model.material = options.material;
+  const std::string leaflets = mesh.shell_sets.count("leaflets") ? "leaflets" : "";
+  if (options.pin_annulus && mesh.node_sets.count("annulus"))
+    model.boundaries.push_back(BoundarySpec{"annulus", {true, true, true}, {0.0, 0.0, 0.0}, ""});
+  if (options.pin_papillary && mesh.node_sets.count("papillary_tips"))
+    model.boundaries.push_back(
+        BoundarySpec{"papillary_tips", {true, true, true}, {0.0, 0.0, 0.0}, ""});
+  for (const BoundarySpec& boundary : options.boundaries) model.boundaries.push_back(boundary);
+  model.pressure = options.pressure;
+  if (model.pressure && model.pressure->surface.empty()) model.pressure->surface = leaflets;
+  model.contact = options.contact;
+  if (model.contact.enabled && model.contact.surfaces.empty() && !leaflets.empty())
+    model.contact.surfaces = {leaflets};
+  model.springs = chord_spring_specs(valve);
+  model.curves = options.curves;
+  model.step = options.step;
+  model.solver = options.solver;
+  return model;
+}
+
+void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options,
+                     const std::filesystem::path& file) {
+  write_febio(valve.mesh, valve_febio_export(valve, options), file);
+}
+
+void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options, std::ostream& out) {
+  write_febio(valve.mesh, valve_febio_export(valve, options), out);
+}
+
+void write_valve_vtk(const ValveModel& valve, const std::filesystem::path& file) {
+  write_vtk(valve.mesh, file);
+}
+
+void write_valve_inp(const ValveModel& valve, const std::filesystem::path& file) {
+  write_abaqus(valve.mesh, file);
+}
+
+void write_valve_side_file(const ValveModel& valve, const std::filesystem::path& file) {
+  write_text_atomically(file, valve_side_file_text(valve));
+}
+
+}  // namespace valveplan::fem

@@ -1,0 +1,67 @@
+// Export of a valve (generated or imported) to the formats the loader reads: FEBio 4 .feb
+// with a runnable closing-valve model around it, legacy VTK .vtk and Abaqus .inp with all
+// sets, and the TOML side file that carries what a mesh file cannot (chord stiffness and
+// slack per group, the annulus' first node). read_valve(file, side file) of what these
+// write gives back the same ValveModel (docs/valve_import.md, "Round trip").
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "fem/io/febio_writer.hpp"
+#include "fem/io/scenario.hpp"
+#include "fem/valve/valve_model.hpp"
+
+namespace valveplan::fem {
+
+/// The physics of the FEBio export of a valve. Defaults: DESIGN.md §2 systole: Lee-Sacks
+/// leaflets 0.396 mm thick, 100 mmHg (13.332 kPa) ramped on all leaflets, closing (along
+/// the atrial-side normals), leaflet self- and mutual contact, annulus and papillary tips
+/// pinned, one step 0 -> 1.
+struct ValveFebioOptions {
+  double thickness = 0.396;  ///< leaflet thickness h [mm]
+  MaterialSpec material;
+  /// Pressure on the leaflets; surface empty = shell set "leaflets" (or all shells).
+  std::optional<PressureSpec> pressure = PressureSpec{13.332, "", false, "ramp"};
+  ContactSpec contact = [] {
+    ContactSpec spec;
+    spec.enabled = true;
+    return spec;
+  }();  ///< surfaces empty = shell set "leaflets" (or all shells)
+  bool pin_annulus = true;    ///< zero displacement on node set "annulus"
+  bool pin_papillary = true;  ///< zero displacement on node set "papillary_tips"
+  std::vector<BoundarySpec> boundaries;  ///< further conditions (after the pins)
+  std::vector<CurveSpec> curves;         ///< "ramp" is always defined
+  StepSpec step;
+  SolverSpec solver;
+};
+
+/// The options of a scenario: thickness, material, pressure, contact, curves, solver and
+/// its boundary conditions (then pin_annulus/pin_papillary are off: the scenario says what
+/// is fixed). Throws ConfigError("steps", ...) when the scenario has more than one step
+/// (the export writes one FEBio step).
+ValveFebioOptions febio_options_from_scenario(const Scenario& scenario);
+
+/// The FebioExport of `valve`: chordae as one nonlinear spring per chord group
+/// (chord_spring_specs), pins on "annulus" and "papillary_tips", pressure and contact on
+/// the leaflets ("leaflets" set when the options leave the surface empty).
+FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options);
+
+/// Writes valve_febio_export(valve, options) with write_febio (atomic).
+void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options,
+                     const std::filesystem::path& file);
+void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options, std::ostream& out);
+
+/// Writes the valve's mesh with all its sets as legacy VTK (write_vtk, atomic).
+void write_valve_vtk(const ValveModel& valve, const std::filesystem::path& file);
+
+/// Writes the valve's mesh with all its sets and the chordae as T3D2 trusses as an
+/// Abaqus .inp (write_abaqus, atomic).
+void write_valve_inp(const ValveModel& valve, const std::filesystem::path& file);
+
+/// Writes valve_side_file_text(valve) (valve_side_file.hpp) to a .toml file (atomic).
+void write_valve_side_file(const ValveModel& valve, const std::filesystem::path& file);
+
+}  // namespace valveplan::fem
