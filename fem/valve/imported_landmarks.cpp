@@ -131,7 +131,13 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
   Vec3 atrial = point_cloud_normal(annulus_points);
   const Vec3 leaflet_area = vector_area(mesh, inputs.leaflet_shells);
   *flipped = false;
-  if (!inputs.papillary_nodes.empty()) {
+  if (inputs.frame) {
+    atrial = inputs.frame->z_axis();
+    if (leaflet_area.dot(atrial) < 0.0) {
+      for (int e : inputs.leaflet_shells) flip(&mesh.shells[e]);
+      *flipped = true;
+    }
+  } else if (!inputs.papillary_nodes.empty()) {
     const Vec3 tips = mean(positions(mesh, inputs.papillary_nodes));
     if ((tips - centre).dot(atrial) > 0.0) atrial = -atrial;
     if (leaflet_area.dot(atrial) < 0.0) {
@@ -160,7 +166,10 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
   }
 
   ValveLandmarks landmarks;
-  const Vec3 z = atrial.normalized();
+  // z: the annular plane's (arc-length weighted) normal, toward the atrium.
+  AnnularPlane plane = fit_plane(positions(mesh, loop));
+  if (plane.normal.dot(atrial) < 0.0) plane.normal = -plane.normal;
+  const Vec3 z = inputs.frame ? inputs.frame->z_axis() : plane.normal;
   Vec3 x;
   auto in_plane = [&](const Vec3& v) { return Vec3(v - v.dot(z) * z); };
 
@@ -178,6 +187,12 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
       }
       ends = {low, high};
     }
+    if (inputs.frame) {
+      // The given frame decides: the commissure at larger x is the posteromedial one.
+      const Vec3 axis = inputs.frame->x_axis();
+      // The loop runs counter-clockwise from it over the anterior arc.
+      if ((mesh.nodes[ends[0]] - mesh.nodes[ends[1]]).dot(axis) < 0.0) std::swap(ends[0], ends[1]);
+    }
     const int i1 = index_in(loop, ends[0]);
     const int i2 = index_in(loop, ends[1]);
     // Arc 1 runs forward from ends[0] to ends[1], arc 2 from ends[1] to ends[0].
@@ -192,19 +207,24 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
     };
     const int count1 = anterior_count(i1, i2);
     const int count2 = anterior_count(i2, i1);
-    const bool arc1_anterior = count1 != count2
-                                   ? count1 > count2
-                                   : forward_arc(mesh, loop, i1, i2) <= forward_arc(mesh, loop, i2, i1);
+    const bool arc1_anterior =
+        inputs.frame ? true
+        : count1 != count2
+            ? count1 > count2
+            : forward_arc(mesh, loop, i1, i2) <= forward_arc(mesh, loop, i2, i1);
     posteromedial = arc1_anterior ? ends[0] : ends[1];
     anterolateral = arc1_anterior ? ends[1] : ends[0];
     if (!inputs.annulus_start) loop = rotated(loop, posteromedial);
-    x = in_plane(mesh.nodes[posteromedial] - mesh.nodes[anterolateral]);
+    x = inputs.frame ? inputs.frame->x_axis()
+                     : in_plane(mesh.nodes[posteromedial] - mesh.nodes[anterolateral]);
     if (!(x.norm() > 0.0))
       throw InputError(file, working->nodes[posteromedial].line,
                        "the two commissures coincide in the annular plane");
     x.normalize();
     landmarks.commissure_posteromedial = posteromedial;
     landmarks.commissure_anterolateral = anterolateral;
+  } else if (inputs.frame) {
+    x = inputs.frame->x_axis();
   } else {
     x = in_plane(principal_axes(positions(mesh, loop)).col(0)).normalized();
     if ((mesh.nodes[loop.front()] - centre).dot(x) < 0.0) x = -x;
@@ -213,13 +233,15 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
   x = y.cross(z);
 
   landmarks.annulus_loop = loop;
-  landmarks.annular_plane = fit_plane(positions(mesh, loop));
-  if (landmarks.annular_plane.normal.dot(z) < 0.0)
-    landmarks.annular_plane.normal = -landmarks.annular_plane.normal;
-  landmarks.frame.origin = landmarks.annular_plane.centroid;
-  landmarks.frame.axes.col(0) = x;
-  landmarks.frame.axes.col(1) = y;
-  landmarks.frame.axes.col(2) = z;
+  landmarks.annular_plane = plane;
+  if (inputs.frame) {
+    landmarks.frame = *inputs.frame;
+  } else {
+    landmarks.frame.origin = landmarks.annular_plane.centroid;
+    landmarks.frame.axes.col(0) = x;
+    landmarks.frame.axes.col(1) = y;
+    landmarks.frame.axes.col(2) = z;
+  }
   const ValveFrame& frame = landmarks.frame;
   auto local_x = [&](int node) { return frame.to_local(mesh.nodes[node]).x(); };
 

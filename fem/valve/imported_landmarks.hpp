@@ -21,7 +21,8 @@
 //    axis. The anterior arc is the one holding more nodes of the "anterior" shell set, else
 //    the shorter one; the loop runs from the posteromedial commissure over it;
 //  - tricuspid frame: z atrial, x the major in-plane axis (sign: the loop's first node at
-//    x >= 0), y = z x x; no commissure, trigone or midpoint landmarks.
+//    x >= 0), y = z x x; no commissure, trigone or midpoint landmarks;
+//  - a frame given by the side file replaces the computed one (and the atrial direction).
 #pragma once
 
 #include <optional>
@@ -50,6 +51,9 @@ struct LandmarkInputs {
   std::optional<std::vector<int>> trigones;     ///< 2 annulus nodes (mitral)
   std::optional<std::vector<int>> free_edge;    ///< node set, any order
   std::string free_edge_what;                   ///< e.g. "node set 'free_edge'"
+  /// A frame given by the side file: its z is the atrial direction, its x the x axis
+  /// (the commissure with x > 0 is the posteromedial one), its origin the origin.
+  std::optional<ValveFrame> frame;
 };
 
 /// Orients the leaflets toward the atrium (flipping them in working->mesh when needed; sets

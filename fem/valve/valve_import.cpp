@@ -396,6 +396,7 @@ ValveModel ValveImport::build() {
   inputs.papillary_nodes = papillary_;
   inputs.papillary_anterolateral = papillary_anterolateral_;
   inputs.papillary_posteromedial = papillary_posteromedial_;
+  inputs.frame = side_.frame;
   choose_annulus(&inputs);
   landmark_sets(&inputs);
 

@@ -3,6 +3,7 @@
 // ranges); JSON values carry no line numbers, so their messages name the file only.
 #include "fem/valve/valve_side_file.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -188,10 +189,31 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
 
   if (const toml::table* table = root.table("landmarks")) {
     const TomlTableReader landmarks(*table, "landmarks", name,
-                                    {"commissures", "trigones", "free_edge"});
+                                    {"commissures", "trigones", "free_edge", "frame"});
     side.commissure_set = required_set_name(landmarks, "commissures");
     side.trigone_set = required_set_name(landmarks, "trigones");
     side.free_edge_set = required_set_name(landmarks, "free_edge");
+    if (const toml::table* frame_table = landmarks.table("frame")) {
+      const TomlTableReader frame(*frame_table, "landmarks.frame", name,
+                                  {"origin", "x_axis", "z_axis"});
+      auto vector = [&](const char* key) {
+        const std::optional<std::vector<double>> values = frame.reals(key);
+        if (!values || values->size() != 3) frame.fail(key, "needs 3 numbers [x, y, z]");
+        return Vec3((*values)[0], (*values)[1], (*values)[2]);
+      };
+      ValveFrame valve_frame;
+      valve_frame.origin = vector("origin");
+      const Vec3 z = vector("z_axis");
+      Vec3 x = vector("x_axis");
+      if (!(z.norm() > 0.0)) frame.fail("z_axis", "must not be zero");
+      x -= x.dot(z.normalized()) * z.normalized();
+      if (!(x.norm() > 1e-12 * vector("x_axis").norm()) || !(x.norm() > 0.0))
+        frame.fail("x_axis", "must not be zero or parallel to z_axis");
+      valve_frame.axes.col(2) = z.normalized();
+      valve_frame.axes.col(0) = x.normalized();
+      valve_frame.axes.col(1) = valve_frame.axes.col(2).cross(valve_frame.axes.col(0));
+      side.frame = valve_frame;
+    }
   }
   return side;
 }
@@ -258,6 +280,11 @@ std::string valve_side_file_text(const ValveModel& valve) {
   if (mesh.node_sets.count("commissures")) landmarks.insert("commissures", "commissures");
   if (mesh.node_sets.count("trigones")) landmarks.insert("trigones", "trigones");
   if (mesh.node_sets.count("free_edge")) landmarks.insert("free_edge", "free_edge");
+  auto vector = [](const Vec3& v) { return toml::array{v.x(), v.y(), v.z()}; };
+  const ValveFrame& frame = valve.landmarks.frame;
+  landmarks.insert("frame", toml::table{{"origin", vector(frame.origin)},
+                                        {"x_axis", vector(frame.x_axis())},
+                                        {"z_axis", vector(frame.z_axis())}});
   if (!landmarks.empty()) root.insert("landmarks", std::move(landmarks));
   std::ostringstream out;
   out << "# ValvePlan valve side file (docs/valve_import.md)\n" << root << "\n";

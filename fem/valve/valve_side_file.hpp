@@ -12,7 +12,8 @@
 //               commissural = "set"; [leaflets.segments] A1 = "set", ... (any names)
 //   [chordae]   spring_sets = [...], stiffness = f_s [N/mm], slack = delta [mm];
 //               [[chordae.group]] spring_set = "set", stiffness = ..., slack = ...
-//   [landmarks] commissures = "set", trigones = "set", free_edge = "set"
+//   [landmarks] commissures = "set", trigones = "set", free_edge = "set";
+//               [landmarks.frame] origin = [x, y, z], x_axis = [...], z_axis = [...]
 // Node ids are those of the mesh file (Abaqus/FEBio labels; VTK: 1-based point numbers).
 #pragma once
 
@@ -62,6 +63,10 @@ struct ValveSideFile {
   std::string commissure_set;  ///< landmarks.commissures
   std::string trigone_set;     ///< landmarks.trigones
   std::string free_edge_set;   ///< landmarks.free_edge
+  /// landmarks.frame = {origin = [x, y, z], x_axis = [...], z_axis = [...]} [mm, world]:
+  /// the valve frame to use instead of the one computed from the mesh (z toward the
+  /// atrium; x is made orthogonal to z).
+  std::optional<ValveFrame> frame;
 
   /// "FILE" for messages about keys of this side file ("" when there is none).
   std::string where() const { return source.string(); }
@@ -79,7 +84,8 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
 /// The side file that describes `valve` for a mesh written by write_valve_inp/vtk/feb
 /// (valve_export.hpp), whose node ids are index + 1: kind, name, annulus (node set
 /// "annulus", order "auto", start_node = the id of the loop's first node), papillary sets,
-/// leaflet sets, chord groups with their stiffness and slack, landmark sets. TOML text.
+/// leaflet sets, chord groups with their stiffness and slack, landmark sets and the valve
+/// frame. TOML text.
 std::string valve_side_file_text(const ValveModel& valve);
 
 }  // namespace valveplan::fem
