@@ -17,10 +17,19 @@
 namespace valveplan::fem {
 namespace {
 
-/// Shortest text that reads back to the same double.
+/// Shortest text that reads back to the same double (coordinates).
 std::string number(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+/// 15 significant digits: parameters after a unit conversion (13.332 kPa / 1000 prints
+/// as 0.013332, not as the nearest double's 17 digits).
+std::string parameter(double value) {
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 15);
   return std::string(buffer, result.ptr);
 }
 
@@ -220,7 +229,7 @@ class FebioWriter {
     const int steps = std::max(1, static_cast<int>(std::ceil(step.end_time / step.initial_increment - 1e-9)));
     out_ << "  <Control>\n    <analysis>STATIC</analysis>\n"
          << "    <time_steps>" << steps << "</time_steps>\n"
-         << "    <step_size>" << number(step.end_time / steps) << "</step_size>\n"
+         << "    <step_size>" << parameter(step.end_time / steps) << "</step_size>\n"
          << "    <plot_zero_state>1</plot_zero_state>\n"
          << "    <time_stepper type=\"default\">\n      <max_retries>10</max_retries>\n"
          << "      <opt_iter>10</opt_iter>\n      <dtmin>" << number(step.min_increment)
@@ -237,16 +246,16 @@ class FebioWriter {
     if (m.type == "lee-sacks") {
       out_ << "    <material id=\"1\" name=\"leaflet\" type=\"uncoupled isotropic Lee-Sacks\">\n"
            << "      <density>" << number(model_.density) << "</density>\n"
-           << "      <k>" << number(m.bulk_modulus_kpa / 1000.0) << "</k>\n"
-           << "      <c0>" << number(m.c0_kpa / 1000.0) << "</c0>\n"
-           << "      <c1>" << number(m.c1_kpa / 1000.0) << "</c1>\n"
+           << "      <k>" << parameter(m.bulk_modulus_kpa / 1000.0) << "</k>\n"
+           << "      <c0>" << parameter(m.c0_kpa / 1000.0) << "</c0>\n"
+           << "      <c1>" << parameter(m.c1_kpa / 1000.0) << "</c1>\n"
            << "      <c2>" << number(m.c2) << "</c2>\n"
            << "      <tangent_scale>1</tangent_scale>\n    </material>\n";
     } else if (m.type == "neo-hookean") {
       out_ << "    <material id=\"1\" name=\"leaflet\" type=\"Mooney-Rivlin\">\n"
            << "      <density>" << number(model_.density) << "</density>\n"
-           << "      <k>" << number(m.bulk_modulus_kpa / 1000.0) << "</k>\n"
-           << "      <c1>" << number(0.5 * m.shear_modulus_kpa / 1000.0) << "</c1>\n"
+           << "      <k>" << parameter(m.bulk_modulus_kpa / 1000.0) << "</k>\n"
+           << "      <c1>" << parameter(0.5 * m.shear_modulus_kpa / 1000.0) << "</c1>\n"
            << "      <c2>0</c2>\n    </material>\n";
     } else {
       throw ConfigError("material.type", "'" + m.type + "' has no FEBio export (lee-sacks, neo-hookean)");
@@ -359,7 +368,7 @@ class FebioWriter {
     const double value = (p.reverse ? 1.0 : -1.0) * p.value_kpa / 1000.0;
     out_ << "  <Loads>\n    <surface_load name=\"pressure\" type=\"pressure\" surface=\""
          << escaped(pressure_surface_) << "\">\n      <pressure lc=\""
-         << curve(p.curve, "pressure.curve") << "\">" << number(value) << "</pressure>\n"
+         << curve(p.curve, "pressure.curve") << "\">" << parameter(value) << "</pressure>\n"
          << "      <symmetric_stiffness>1</symmetric_stiffness>\n      <linear>0</linear>\n"
          << "      <shell_bottom>0</shell_bottom>\n    </surface_load>\n  </Loads>\n";
   }
@@ -372,7 +381,7 @@ class FebioWriter {
             "surface_pair=\"contact\">\n"
          << "      <kc>" << number(c.k_c) << "</kc>\n      <p>" << number(c.p) << "</p>\n"
          << "      <R_in>" << number(c.r_in) << "</R_in>\n      <R_out>" << number(c.r_out)
-         << "</R_out>\n      <R0_min>" << number(edge * edge) << "</R0_min>\n"
+         << "</R_out>\n      <R0_min>" << parameter(edge * edge) << "</R0_min>\n"
          << "      <w_tol>" << number(c.w_tol) << "</w_tol>\n    </contact>\n  </Contact>\n";
   }
 

@@ -1,0 +1,183 @@
+// Round trips of valves through the files ValvePlan writes: builtin:normal and
+// builtin:prolapse written as .feb, .inp and .vtk (with and without the side file) and
+// read back by read_valve must give the same mesh (nodes to 1e-9 relative, shells,
+// springs, every set in order), the same annulus loop and landmarks, and the same chord
+// groups; the three-leaflet test valve round-trips too. The FEBio file is also checked for
+// the model around the mesh (material, springs, pressure sign, contact, pins).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "fem/core/check.hpp"
+#include "fem/io/febio_reader.hpp"
+#include "fem/valve/mitral_valve_generator.hpp"
+#include "fem/valve/valve_export.hpp"
+#include "fem/valve/valve_import.hpp"
+#include "tests/fem/valve/valve_comparison.hpp"
+#include "tests/support/tricuspid_test_mesh.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+const ValveModel& normal_valve() {
+  static const ValveModel valve = builtin_valve("builtin:normal", {});
+  return valve;
+}
+
+const ValveModel& prolapse_valve() {
+  static const ValveModel valve = builtin_valve("builtin:prolapse", {});
+  return valve;
+}
+
+void write(const ValveModel& valve, const std::filesystem::path& file) {
+  const std::string extension = file.extension().string();
+  if (extension == ".feb") write_valve_feb(valve, ValveFebioOptions{}, file);
+  else if (extension == ".inp") write_valve_inp(valve, file);
+  else write_valve_vtk(valve, file);
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream input(file);
+  std::ostringstream text;
+  text << input.rdbuf();
+  return text.str();
+}
+
+class ValveRoundTrip : public ::testing::TestWithParam<std::string> {
+ protected:
+  test::TemporaryFolder folder_{"valve-round-trip"};
+  std::filesystem::path file(const std::string& stem) const {
+    return folder_.path() / (stem + GetParam());
+  }
+};
+
+TEST_P(ValveRoundTrip, GeneratedValveWithSideFileIsTheSame) {
+  for (const ValveModel* valve : {&normal_valve(), &prolapse_valve()}) {
+    const std::filesystem::path mesh = file("valve");
+    const std::filesystem::path side = folder_.path() / "valve.toml";
+    write(*valve, mesh);
+    write_valve_side_file(*valve, side);
+    const ValveModel read = read_valve(mesh, side);
+    EXPECT_EQ(read.name, valve->name);
+    test::expect_same_valve(read, *valve, 1e-9);
+  }
+}
+
+TEST_P(ValveRoundTrip, GeneratedValveWithoutSideFileKeepsMeshAndAnnulus) {
+  const std::filesystem::path mesh = file("valve");
+  write(normal_valve(), mesh);
+  const ValveModel read = read_valve(mesh, std::nullopt);
+  // The chord defaults are the generator's, so only the frame is the mesh's own.
+  test::expect_same_valve(read, normal_valve(), 1e-9, 0.05);
+  EXPECT_EQ(read.landmarks.annulus_loop, normal_valve().landmarks.annulus_loop);
+}
+
+TEST_P(ValveRoundTrip, TricuspidTestValveRoundTrips) {
+  const ValveModel valve =
+      valve_from_mesh(test::source_of(test::tricuspid_test_mesh(36, 4)), ValveSideFile{});
+  const std::filesystem::path mesh = file("tricuspid");
+  write(valve, mesh);
+  const ValveModel read = read_valve(mesh, std::nullopt);
+  EXPECT_EQ(read.kind, ValveKind::tricuspid);
+  test::expect_same_valve(read, valve, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, ValveRoundTrip, ::testing::Values(".feb", ".inp", ".vtk"),
+                         [](const auto& parameter) { return parameter.param.substr(1); });
+
+TEST(ValveFebioExport, TheProlapseChordLawsSurviveWithoutASideFile) {
+  test::TemporaryFolder folder("valve-febio-laws");
+  const std::filesystem::path mesh = folder.path() / "prolapse.feb";
+  write_valve_feb(prolapse_valve(), ValveFebioOptions{}, mesh);
+  const ValveModel read = read_valve(mesh, std::nullopt);
+  EXPECT_EQ(read.chord_stiffness, prolapse_valve().chord_stiffness);
+  EXPECT_EQ(read.chord_slack, prolapse_valve().chord_slack);
+  EXPECT_DOUBLE_EQ(read.chord_stiffness.at("marginal_P2"), 0.03);
+}
+
+TEST(ValveFebioExport, WritesARunnableClosingModel) {
+  std::ostringstream out;
+  write_valve_feb(normal_valve(), ValveFebioOptions{}, out);
+  const std::string text = out.str();
+  auto has = [&](const std::string& piece) {
+    EXPECT_NE(text.find(piece), std::string::npos) << "missing: " << piece;
+  };
+  has("<febio_spec version=\"4.0\">");
+  has("type=\"uncoupled isotropic Lee-Sacks\"");
+  has("<c0>0.2</c0>");
+  has("<c1>2.9684</c1>");
+  has("<k>5</k>");
+  has("<shell_thickness>0.396</shell_thickness>");
+  has("<Elements type=\"quad4\" name=\"leaflets\">");
+  has("<ShellDomain name=\"leaflets\" mat=\"leaflet\">");
+  has("<bc name=\"fixed_annulus\" node_set=\"annulus\" type=\"zero displacement\">");
+  has("<bc name=\"fixed_papillary_tips\" node_set=\"papillary_tips\" type=\"zero displacement\">");
+  // ValvePlan's closing pressure pushes along the normals; FEBio's against them.
+  has("<surface_load name=\"pressure\" type=\"pressure\" surface=\"leaflets\">");
+  has("<pressure lc=\"1\">-0.013332</pressure>");
+  has("<contact name=\"leaflet_contact\" type=\"contact potential\" surface_pair=\"contact\">");
+  has("<kc>0.00013</kc>");
+  has("<R_in>0.2</R_in>");
+  has("<primary>leaflets</primary>");
+  has("<secondary>leaflets</secondary>");
+  has("<discrete_material id=\"1\" name=\"basal_P1\" type=\"nonlinear spring\">");
+  has("<pt>5,0</pt>");
+  has("<pt>6,0.06</pt>");
+  has("<discrete dmat=\"1\" discrete_set=\"basal_P1\"/>");
+  has("<load_controller id=\"1\" name=\"ramp\" type=\"loadcurve\">");
+  has("<DiscreteSet name=\"chordae\">");
+  // The chordae set lists every spring in order and comes first.
+  EXPECT_LT(text.find("<DiscreteSet name=\"chordae\">"), text.find("<DiscreteSet name=\"basal_P1\">"));
+
+  // Scenario options: no pins (the scenario's own conditions), neo-Hookean, no contact.
+  Scenario scenario;
+  scenario.material.type = "neo-hookean";
+  scenario.material.shear_modulus_kpa = 300.0;
+  scenario.pressure = PressureSpec{10.0, "anterior", true, "ramp"};
+  scenario.boundaries.push_back({"commissures", {false, false, true}, {0.0, 0.0, 1.5}, "ramp"});
+  std::ostringstream custom;
+  write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), custom);
+  const std::string other = custom.str();
+  EXPECT_NE(other.find("type=\"Mooney-Rivlin\""), std::string::npos);
+  EXPECT_NE(other.find("<c1>0.15</c1>"), std::string::npos);
+  EXPECT_NE(other.find("<pressure lc=\"1\">0.01</pressure>"), std::string::npos);
+  EXPECT_NE(other.find("surface=\"anterior\""), std::string::npos);
+  EXPECT_NE(other.find("type=\"prescribed displacement\">\n      <dof>z</dof>"), std::string::npos);
+  EXPECT_EQ(other.find("fixed_annulus"), std::string::npos);
+  EXPECT_EQ(other.find("<Contact>"), std::string::npos);
+  scenario.steps.resize(2);
+  EXPECT_THROW(febio_options_from_scenario(scenario), ConfigError);
+  scenario.steps.resize(1);
+  scenario.pressure->surface = "no_such_set";
+  try {
+    std::ostringstream ignored;
+    write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), ignored);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.key(), "pressure.surface");
+  }
+}
+
+TEST(ValveFebioExport, ChordToAMissingNodeIsAnInputErrorWithItsLine) {
+  std::ostringstream out;
+  write_valve_feb(normal_valve(), ValveFebioOptions{}, out);
+  std::string text = out.str();
+  const std::string first = "<delem>" + std::to_string(normal_valve().mesh.springs[0][0] + 1) + ",";
+  const std::size_t at = text.find(first);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, first.size(), "<delem>999999,");
+  int line = 1;
+  for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n' ? 1 : 0;
+  try {
+    parse_febio(text, "broken.feb");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "broken.feb");
+    EXPECT_EQ(error.line(), line);
+    EXPECT_NE(std::string(error.what()).find("references node 999999"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace valveplan::fem
