@@ -129,12 +129,18 @@ class FebioParser {
     for (pugi::xml_node part = section.first_child(); part; part = part.next_sibling()) {
       if (part.type() != pugi::node_element) continue;
       const std::string tag = part.name();
-      if (tag == "Nodes") read_nodes(part);
-      else if (tag == "Elements") read_elements(part);
-      else if (tag == "NodeSet") node_sets_.push_back(read_id_set(part, "node"));
-      else if (tag == "ElementSet") element_sets_.push_back(read_id_set(part, "element"));
-      else if (tag == "Surface") read_surface(part);
-      else if (tag == "DiscreteSet") read_discrete_set(part);
+      if (tag == "Nodes")
+        read_nodes(part);
+      else if (tag == "Elements")
+        read_elements(part);
+      else if (tag == "NodeSet")
+        node_sets_.push_back(read_id_set(part, "node"));
+      else if (tag == "ElementSet")
+        element_sets_.push_back(read_id_set(part, "element"));
+      else if (tag == "Surface")
+        read_surface(part);
+      else if (tag == "DiscreteSet")
+        read_discrete_set(part);
       else if (tag == "Part" || tag == "Instance")
         fail(part, "<" + tag + "> is not supported: flatten the parts into one mesh");
     }
@@ -165,16 +171,22 @@ class FebioParser {
     const std::string type = lower(required_attribute(elements, "type"));
     int count = 0;
     bool shell = true;
-    if (type == "quad4") count = 4;
-    else if (type == "tri3") count = 3;
-    else if (type == "line2" || type == "truss2") { count = 2; shell = false; }
-    else
-      fail(elements, "unsupported element type '" + std::string(elements.attribute("type").value()) +
+    if (type == "quad4")
+      count = 4;
+    else if (type == "tri3")
+      count = 3;
+    else if (type == "line2" || type == "truss2") {
+      count = 2;
+      shell = false;
+    } else
+      fail(elements, "unsupported element type '" +
+                         std::string(elements.attribute("type").value()) +
                          "' (supported: quad4, tri3 shells; line2, truss2 springs)");
     RawSet set;
     set.name = elements.attribute("name").value();
     set.line = xml_.line_of(elements);
-    for (pugi::xml_node element = elements.first_child(); element; element = element.next_sibling()) {
+    for (pugi::xml_node element = elements.first_child(); element;
+         element = element.next_sibling()) {
       if (element.type() != pugi::node_element) continue;
       const long long id = id_attribute(element);
       std::vector<long long> nodes = integers(element, "node id");
@@ -259,7 +271,8 @@ class FebioParser {
       curve.points.push_back({parse_real(words[0].text, file_, words[0].line, "curve point"),
                               parse_real(words[1].text, file_, words[1].line, "curve point")});
     }
-    if (owner.child("interpolate")) curve.interpolate = lower(xml_.text_of(owner.child("interpolate")));
+    if (owner.child("interpolate"))
+      curve.interpolate = lower(xml_.text_of(owner.child("interpolate")));
     if (owner.child("extend")) curve.extend = lower(xml_.text_of(owner.child("extend")));
     return curve;
   }
@@ -382,7 +395,8 @@ FebioSpringLaw FebioParser::decode_law(const DiscreteMaterial& material) const {
     if (curve == curves_.end())
       fail(force, "nonlinear spring '" + law.material + "': load curve " + id + " is not defined");
     const std::vector<XmlWord> words = xml_.words(force);
-    const double factor = words.empty() ? 1.0 : parse_real(words[0].text, file_, words[0].line, "force");
+    const double factor =
+        words.empty() ? 1.0 : parse_real(words[0].text, file_, words[0].line, "force");
     return law_from_curve(curve->second, scale * factor, law);
   }
   if (lower(force.attribute("type").value()) != "point") {
@@ -413,8 +427,8 @@ FebioMesh FebioParser::resolve() const {
   auto node_of = [&](long long id, int line, const std::string& who) {
     const auto it = node_index.find(id);
     if (it == node_index.end())
-      throw InputError(file_, line, who + " references node " + std::to_string(id) +
-                                        ", which is not defined");
+      throw InputError(file_, line,
+                       who + " references node " + std::to_string(id) + ", which is not defined");
     return it->second;
   };
 
@@ -519,8 +533,9 @@ FebioMesh FebioParser::resolve() const {
       const auto it = shell_of_nodes.find(key);
       if (it == shell_of_nodes.end())
         throw InputError(file_, facet.line,
-                         "surface '" + surface.name + "': the facet is not a shell element of the "
-                         "mesh (only shell surfaces are read)");
+                         "surface '" + surface.name +
+                             "': the facet is not a shell element of the "
+                             "mesh (only shell surfaces are read)");
       add_sorted(&members, it->second);
     }
   }
@@ -535,9 +550,9 @@ FebioMesh FebioParser::resolve() const {
                        "<discrete> refers to discrete material '" + binding.material +
                            "', which is not defined");
     if (!mesh.spring_sets.count(binding.set))
-      throw InputError(file_, binding.line,
-                       "<discrete> refers to discrete set '" + binding.set +
-                           "', which is not defined");
+      throw InputError(
+          file_, binding.line,
+          "<discrete> refers to discrete set '" + binding.set + "', which is not defined");
     out.spring_laws[binding.set] = decode_law(*material);
   }
   return out;

@@ -16,13 +16,13 @@ namespace valveplan::fem {
 /// The law of the discrete material bound to one discrete set, as far as ValvePlan's
 /// tension-only chord law F = f_s max(0, Δl − δ) can represent it.
 struct FebioSpringLaw {
-  std::string material;         ///< the discrete_material's name (or its id when unnamed)
-  std::string type;             ///< FEBio type string ("nonlinear spring", ...)
-  int line = 0;                 ///< line of the <discrete_material>
-  bool representable = false;   ///< true when the law is F = f_s max(0, Δl − δ)
-  double stiffness = 0.0;       ///< f_s [N/mm] (file units: force / length)
-  double slack = 0.0;           ///< δ [mm]
-  std::string reason;           ///< why the law is not representable (when it is not)
+  std::string material;        ///< the discrete_material's name (or its id when unnamed)
+  std::string type;            ///< FEBio type string ("nonlinear spring", ...)
+  int line = 0;                ///< line of the <discrete_material>
+  bool representable = false;  ///< true when the law is F = f_s max(0, Δl − δ)
+  double stiffness = 0.0;      ///< f_s [N/mm] (file units: force / length)
+  double slack = 0.0;          ///< δ [mm]
+  std::string reason;          ///< why the law is not representable (when it is not)
 };
 
 /// What read_febio() returns: the mesh and the spring law of each bound discrete set.

@@ -37,11 +37,20 @@ std::string escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -136,7 +145,8 @@ class FebioWriter {
     bool ramp = false;
     for (const CurveSpec& curve : curves) ramp = ramp || curve.name == "ramp";
     if (!ramp) curves.push_back({"ramp", {{0.0, 0.0}, {1.0, 1.0}}});
-    for (std::size_t k = 0; k < curves.size(); ++k) curve_id_[curves[k].name] = static_cast<int>(k) + 1;
+    for (std::size_t k = 0; k < curves.size(); ++k)
+      curve_id_[curves[k].name] = static_cast<int>(k) + 1;
     curves_ = curves;
 
     for (const char* type : {"quad4", "tri3"}) {
@@ -152,10 +162,10 @@ class FebioWriter {
     if (all_shells_name_.empty()) all_shells_name_ = "all_shells";
 
     if (model_.pressure) {
-      const std::vector<int> shells =
-          model_.pressure->surface.empty()
-              ? all_indices(mesh_.shells.size())
-              : required_set(mesh_.shell_sets, model_.pressure->surface, "pressure.surface", "shell");
+      const std::vector<int> shells = model_.pressure->surface.empty()
+                                          ? all_indices(mesh_.shells.size())
+                                          : required_set(mesh_.shell_sets, model_.pressure->surface,
+                                                         "pressure.surface", "shell");
       pressure_surface_ = surface_for(shells, model_.pressure->surface);
     }
     const ContactSpec& contact = model_.contact;
@@ -181,7 +191,8 @@ class FebioWriter {
       }
     }
 
-    all_springs_name_ = set_equal_to(mesh_.spring_sets, all_indices(mesh_.springs.size()), "chordae");
+    all_springs_name_ =
+        set_equal_to(mesh_.spring_sets, all_indices(mesh_.springs.size()), "chordae");
     if (all_springs_name_.empty()) all_springs_name_ = "springs";
     for (std::size_t k = 0; k < model_.springs.size(); ++k)
       if (!model_.springs[k].spring_set.empty())
@@ -191,14 +202,16 @@ class FebioWriter {
       const BoundarySpec& boundary = model_.boundaries[k];
       required_set(mesh_.node_sets, boundary.node_set,
                    "boundary[" + std::to_string(k) + "].node_set", "node");
-      if (!boundary.curve.empty()) curve(boundary.curve, "boundary[" + std::to_string(k) + "].curve");
+      if (!boundary.curve.empty())
+        curve(boundary.curve, "boundary[" + std::to_string(k) + "].curve");
     }
     if (model_.pressure) curve(model_.pressure->curve, "pressure.curve");
   }
 
   int curve(const std::string& name, const std::string& key) const {
     const auto it = curve_id_.find(name);
-    if (it == curve_id_.end()) throw ConfigError(key, "names curve '" + name + "', which is not defined");
+    if (it == curve_id_.end())
+      throw ConfigError(key, "names curve '" + name + "', which is not defined");
     return it->second;
   }
 
@@ -207,7 +220,8 @@ class FebioWriter {
     for (const ShellElement& shell : mesh_.shells)
       for (int a = 0; a < shell.node_count(); ++a)
         longest = std::max(longest, (mesh_.nodes[shell.nodes[(a + 1) % shell.node_count()]] -
-                                     mesh_.nodes[shell.nodes[a]]).norm());
+                                     mesh_.nodes[shell.nodes[a]])
+                                        .norm());
     return longest;
   }
 
@@ -226,7 +240,8 @@ class FebioWriter {
 
   void write_control() {
     const StepSpec& step = model_.step;
-    const int steps = std::max(1, static_cast<int>(std::ceil(step.end_time / step.initial_increment - 1e-9)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(step.end_time / step.initial_increment - 1e-9)));
     out_ << "  <Control>\n    <analysis>STATIC</analysis>\n"
          << "    <time_steps>" << steps << "</time_steps>\n"
          << "    <step_size>" << parameter(step.end_time / steps) << "</step_size>\n"
@@ -258,7 +273,8 @@ class FebioWriter {
            << "      <c1>" << parameter(0.5 * m.shear_modulus_kpa / 1000.0) << "</c1>\n"
            << "      <c2>0</c2>\n    </material>\n";
     } else {
-      throw ConfigError("material.type", "'" + m.type + "' has no FEBio export (lee-sacks, neo-hookean)");
+      throw ConfigError("material.type",
+                        "'" + m.type + "' has no FEBio export (lee-sacks, neo-hookean)");
     }
     out_ << "  </Material>\n";
   }
@@ -274,7 +290,8 @@ class FebioWriter {
     std::set<std::string> block_names;
     for (const Block& block : blocks_) {
       block_names.insert(block.name);
-      out_ << "    <Elements type=\"" << block.type << "\" name=\"" << escaped(block.name) << "\">\n";
+      out_ << "    <Elements type=\"" << block.type << "\" name=\"" << escaped(block.name)
+           << "\">\n";
       for (int e : block.shells) {
         const ShellElement& shell = mesh_.shells[e];
         out_ << "      <elem id=\"" << e + 1 << "\">";
@@ -285,7 +302,8 @@ class FebioWriter {
     }
     for (const auto& [name, members] : mesh_.node_sets) {
       if (members.empty()) continue;
-      out_ << "    <NodeSet name=\"" << escaped(name) << "\">" << id_list(members) << "</NodeSet>\n";
+      out_ << "    <NodeSet name=\"" << escaped(name) << "\">" << id_list(members)
+           << "</NodeSet>\n";
     }
     for (const auto& [name, members] : mesh_.shell_sets) {
       if (members.empty() || block_names.count(name)) continue;
@@ -420,8 +438,8 @@ class FebioWriter {
   void write_load_data() {
     out_ << "  <LoadData>\n";
     for (const CurveSpec& c : curves_) {
-      out_ << "    <load_controller id=\"" << curve_id_.at(c.name) << "\" name=\"" << escaped(c.name)
-           << "\" type=\"loadcurve\">\n      <interpolate>LINEAR</interpolate>\n"
+      out_ << "    <load_controller id=\"" << curve_id_.at(c.name) << "\" name=\""
+           << escaped(c.name) << "\" type=\"loadcurve\">\n      <interpolate>LINEAR</interpolate>\n"
            << "      <extend>CONSTANT</extend>\n      <points>\n";
       for (const auto& [t, v] : c.points)
         out_ << "        <pt>" << number(t) << "," << number(v) << "</pt>\n";

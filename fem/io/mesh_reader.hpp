@@ -15,8 +15,8 @@ namespace valveplan::fem {
 /// Reads `file` by extension (case-insensitive): ".inp" Abaqus (read_abaqus), ".vtk"
 /// legacy VTK ASCII (read_vtk), ".vtp" VTK XML PolyData (read_vtp), ".feb" FEBio
 /// (read_febio; its spring laws are dropped here); then check_elements(). Throws
-/// InputError naming the file (and line) when the file is missing, unreadable, of an unknown extension, malformed,
-/// or has a degenerate element.
+/// InputError naming the file (and line) when the file is missing, unreadable, of an unknown
+/// extension, malformed, or has a degenerate element.
 MeshSource read_mesh_source(const std::filesystem::path& file);
 
 /// As above; also returns an FEBio file's spring laws in *spring_laws (cleared for the

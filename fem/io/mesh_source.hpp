@@ -33,7 +33,9 @@ struct MeshSource {
   std::string spring_word;
 
   /// The word for springs in messages: spring_word, or element_word when it is empty.
-  const std::string& spring_name() const { return spring_word.empty() ? element_word : spring_word; }
+  const std::string& spring_name() const {
+    return spring_word.empty() ? element_word : spring_word;
+  }
 };
 
 }  // namespace valveplan::fem

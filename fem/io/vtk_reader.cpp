@@ -409,7 +409,8 @@ MeshSource VtkParser::build(const std::filesystem::path& file) const {
     for (size_t c = 0; c < array.values.size(); ++c) {
       const long long value = static_cast<long long>(std::llround(array.values[c]));
       if (value == 0) continue;
-      const std::string set = flag ? array.name.substr(4) : array.name + "=" + std::to_string(value);
+      const std::string set =
+          flag ? array.name.substr(4) : array.name + "=" + std::to_string(value);
       for (int e : targets[c].shells) mesh.shell_sets[set].push_back(e);
       for (int s : targets[c].springs) mesh.spring_sets[set].push_back(s);
     }

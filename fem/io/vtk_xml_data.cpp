@@ -51,7 +51,8 @@ std::string take_base64(const std::string& chars, std::size_t start, std::size_t
   return decoded;
 }
 
-std::uint64_t header_word(const std::string& bytes, std::size_t index, const VtkBinaryLayout& layout) {
+std::uint64_t header_word(const std::string& bytes, std::size_t index,
+                          const VtkBinaryLayout& layout) {
   const std::size_t size = layout.header_64 ? 8 : 4;
   std::uint64_t value = 0;
   for (std::size_t b = 0; b < size; ++b) {
@@ -65,7 +66,8 @@ std::size_t header_size(const VtkBinaryLayout& layout) { return layout.header_64
 
 /// Sanity bound on a size read from a header (corrupt files must not allocate terabytes).
 void check_size(std::uint64_t size, const VtkDataContext& where) {
-  if (size > (std::uint64_t{1} << 34)) fail(where, "corrupt size header (" + std::to_string(size) + " bytes)");
+  if (size > (std::uint64_t{1} << 34))
+    fail(where, "corrupt size header (" + std::to_string(size) + " bytes)");
 }
 
 struct CompressionHeader {
@@ -99,16 +101,15 @@ std::string inflate_blocks(const std::string& compressed, const CompressionHeade
   std::size_t at = 0;
   const std::size_t blocks = header.compressed_sizes.size();
   for (std::size_t b = 0; b < blocks; ++b) {
-    const std::uint64_t expected = b + 1 == blocks && header.last_block_size != 0
-                                       ? header.last_block_size
-                                       : header.block_size;
+    const std::uint64_t expected =
+        b + 1 == blocks && header.last_block_size != 0 ? header.last_block_size : header.block_size;
     const std::uint64_t size = header.compressed_sizes[b];
     if (at + size > compressed.size()) fail(where, "compressed data ends early");
     std::string block(static_cast<std::size_t>(expected), '\0');
     uLongf length = static_cast<uLongf>(expected);
-    const int status =
-        uncompress(reinterpret_cast<Bytef*>(block.data()), &length,
-                   reinterpret_cast<const Bytef*>(compressed.data() + at), static_cast<uLong>(size));
+    const int status = uncompress(reinterpret_cast<Bytef*>(block.data()), &length,
+                                  reinterpret_cast<const Bytef*>(compressed.data() + at),
+                                  static_cast<uLong>(size));
     if (status != Z_OK || length != expected)
       fail(where, "zlib block " + std::to_string(b + 1) + " of " + std::to_string(blocks) +
                       " does not decompress to " + std::to_string(expected) + " bytes");
@@ -168,8 +169,9 @@ std::string decode_inline_block(std::string_view base64_text, const VtkBinaryLay
   const std::size_t header_bytes = static_cast<std::size_t>(3 + blocks) * word;
   const CompressionHeader header =
       parse_compression_header(take_base64(chars, 0, header_bytes, where), layout, where);
-  const std::string compressed = take_base64(chars, encoded_length(header_bytes),
-                                             static_cast<std::size_t>(header.total_compressed()), where);
+  const std::string compressed =
+      take_base64(chars, encoded_length(header_bytes),
+                  static_cast<std::size_t>(header.total_compressed()), where);
   return inflate_blocks(compressed, header, where);
 }
 
@@ -225,16 +227,41 @@ std::vector<double> convert_vtk_values(const std::string& bytes, std::string_vie
     std::memcpy(raw, bytes.data() + k * size, size);
     if (layout.big_endian) std::reverse(raw, raw + size);  // the machine is little-endian
     double value = 0.0;
-    if (type == "Int8") value = static_cast<std::int8_t>(raw[0]);
-    else if (type == "UInt8") value = raw[0];
-    else if (type == "Int16") { std::int16_t v; std::memcpy(&v, raw, 2); value = v; }
-    else if (type == "UInt16") { std::uint16_t v; std::memcpy(&v, raw, 2); value = v; }
-    else if (type == "Int32") { std::int32_t v; std::memcpy(&v, raw, 4); value = v; }
-    else if (type == "UInt32") { std::uint32_t v; std::memcpy(&v, raw, 4); value = v; }
-    else if (type == "Int64") { std::int64_t v; std::memcpy(&v, raw, 8); value = static_cast<double>(v); }
-    else if (type == "UInt64") { std::uint64_t v; std::memcpy(&v, raw, 8); value = static_cast<double>(v); }
-    else if (type == "Float32") { float v; std::memcpy(&v, raw, 4); value = v; }
-    else { std::memcpy(&value, raw, 8); }
+    if (type == "Int8")
+      value = static_cast<std::int8_t>(raw[0]);
+    else if (type == "UInt8")
+      value = raw[0];
+    else if (type == "Int16") {
+      std::int16_t v;
+      std::memcpy(&v, raw, 2);
+      value = v;
+    } else if (type == "UInt16") {
+      std::uint16_t v;
+      std::memcpy(&v, raw, 2);
+      value = v;
+    } else if (type == "Int32") {
+      std::int32_t v;
+      std::memcpy(&v, raw, 4);
+      value = v;
+    } else if (type == "UInt32") {
+      std::uint32_t v;
+      std::memcpy(&v, raw, 4);
+      value = v;
+    } else if (type == "Int64") {
+      std::int64_t v;
+      std::memcpy(&v, raw, 8);
+      value = static_cast<double>(v);
+    } else if (type == "UInt64") {
+      std::uint64_t v;
+      std::memcpy(&v, raw, 8);
+      value = static_cast<double>(v);
+    } else if (type == "Float32") {
+      float v;
+      std::memcpy(&v, raw, 4);
+      value = v;
+    } else {
+      std::memcpy(&value, raw, 8);
+    }
     if (!std::isfinite(value)) fail(where, "value " + std::to_string(k + 1) + " is not finite");
     values[k] = value;
   }

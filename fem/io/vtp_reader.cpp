@@ -68,8 +68,7 @@ class VtpParser {
 
   MeshSource read() {
     const pugi::xml_node root = xml_.document().child("VTKFile");
-    if (!root)
-      throw InputError(file_, 1, "not a VTK XML file (no <VTKFile> element)");
+    if (!root) throw InputError(file_, 1, "not a VTK XML file (no <VTKFile> element)");
     const std::string type = root.attribute("type").value();
     if (type != "PolyData")
       throw InputError(file_, xml_.line_of(root),
@@ -137,14 +136,15 @@ class VtpParser {
       bytes = decode_inline_block(xml_.text_of(element), layout_, where);
     } else if (format == "appended") {
       if (!appended_.present)
-        throw InputError(file_, array.line, where.what + ": format=\"appended\" but no <AppendedData>");
+        throw InputError(file_, array.line,
+                         where.what + ": format=\"appended\" but no <AppendedData>");
       const long long offset =
           parse_integer(element.attribute("offset").value(), file_, array.line, "offset");
       bytes = decode_appended_block(appended_.bytes, appended_.base64, offset, layout_, where);
     } else {
-      throw InputError(file_, array.line,
-                       where.what + ": unknown format '" + format +
-                           "' (expected ascii, binary or appended)");
+      throw InputError(
+          file_, array.line,
+          where.what + ": unknown format '" + format + "' (expected ascii, binary or appended)");
     }
     array.values = convert_vtk_values(bytes, array.type, layout_, where);
     array.lines.assign(array.values.size(), array.line);
@@ -260,8 +260,8 @@ class VtpParser {
                          "cell " + std::to_string(id) + ": a line needs at least 2 points");
       for (std::size_t a = 0; a + 1 < cell.size(); ++a) {
         targets[verts + c].springs.push_back(static_cast<int>(out_.mesh.springs.size()));
-        out_.mesh.springs.push_back({first_point + static_cast<int>(cell[a]),
-                                     first_point + static_cast<int>(cell[a + 1])});
+        out_.mesh.springs.push_back(
+            {first_point + static_cast<int>(cell[a]), first_point + static_cast<int>(cell[a + 1])});
         out_.springs.push_back({id, line_cells.lines[c]});
       }
     }
@@ -308,14 +308,14 @@ class VtpParser {
       if (!targets) {
         for (long long i = 0; i < count; ++i)
           if (array.values[i] != 0.0)
-            point_labels_[array.name].push_back(
-                {array.values[i], static_cast<int>(first + i)});
+            point_labels_[array.name].push_back({array.values[i], static_cast<int>(first + i)});
         continue;
       }
       bool integral = is_vtk_integer_type(type);
       if (!integral) {
         integral = true;
-        for (double v : array.values) integral = integral && v == std::round(v) && std::abs(v) < 1e15;
+        for (double v : array.values)
+          integral = integral && v == std::round(v) && std::abs(v) < 1e15;
       }
       if (!integral) continue;
       // "set:N" is a membership flag: its non-zero cells form set N itself.

@@ -20,9 +20,9 @@ XmlDocument::XmlDocument(std::string text, std::string file)
   const pugi::xml_parse_result result = document_->load_buffer_inplace(
       text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result)
-    throw InputError(file_, line_of_offset(static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-                                result.offset, 0))),
-                     std::string("malformed XML: ") + result.description());
+    throw InputError(
+        file_, line_of_offset(static_cast<std::size_t>(std::max<std::ptrdiff_t>(result.offset, 0))),
+        std::string("malformed XML: ") + result.description());
 }
 
 XmlDocument::~XmlDocument() = default;

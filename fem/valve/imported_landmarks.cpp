@@ -50,8 +50,10 @@ Vec3 vector_area(const Mesh& mesh, const std::vector<int>& shells) {
 }
 
 void flip(ShellElement* shell) {
-  if (shell->is_quad()) std::swap(shell->nodes[1], shell->nodes[3]);
-  else std::swap(shell->nodes[1], shell->nodes[2]);
+  if (shell->is_quad())
+    std::swap(shell->nodes[1], shell->nodes[3]);
+  else
+    std::swap(shell->nodes[1], shell->nodes[2]);
 }
 
 /// The loop rotated so that `start` comes first.
@@ -120,7 +122,8 @@ std::pair<int, Vec3> group_tip(const Mesh& mesh, const std::vector<int>& group) 
 
 }  // namespace
 
-ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inputs, bool* flipped) {
+ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inputs,
+                                  bool* flipped) {
   Mesh& mesh = working->mesh;
   const std::string file = working->file.string();
   VP_CHECK(inputs.annulus_members.size() >= 3, "the loader checks the annulus size");
@@ -161,8 +164,9 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
     double width = 0.0;
     for (const Vec3& p : points) width = std::max(width, std::abs((p - centre).dot(axes.col(1))));
     if (!(width > 1e-9 * spread))
-      throw InputError(file, working->nodes[loop.front()].line,
-                       inputs.annulus_what + ": the annulus nodes are collinear (no annular plane)");
+      throw InputError(
+          file, working->nodes[loop.front()].line,
+          inputs.annulus_what + ": the annulus nodes are collinear (no annular plane)");
   }
 
   ValveLandmarks landmarks;
@@ -182,8 +186,10 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
       const Vec3 major = in_plane(principal_axes(positions(mesh, loop)).col(0)).normalized();
       int low = loop.front(), high = loop.front();
       for (int node : loop) {
-        if ((mesh.nodes[node] - centre).dot(major) < (mesh.nodes[low] - centre).dot(major)) low = node;
-        if ((mesh.nodes[node] - centre).dot(major) > (mesh.nodes[high] - centre).dot(major)) high = node;
+        if ((mesh.nodes[node] - centre).dot(major) < (mesh.nodes[low] - centre).dot(major))
+          low = node;
+        if ((mesh.nodes[node] - centre).dot(major) > (mesh.nodes[high] - centre).dot(major))
+          high = node;
       }
       ends = {low, high};
     }
@@ -198,20 +204,21 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
     // Arc 1 runs forward from ends[0] to ends[1], arc 2 from ends[1] to ends[0].
     std::set<int> anterior_nodes;
     for (int e : inputs.anterior_shells)
-      for (int a = 0; a < mesh.shells[e].node_count(); ++a) anterior_nodes.insert(mesh.shells[e].nodes[a]);
+      for (int a = 0; a < mesh.shells[e].node_count(); ++a)
+        anterior_nodes.insert(mesh.shells[e].nodes[a]);
     const int n = static_cast<int>(loop.size());
     auto anterior_count = [&](int from, int to) {
       int count = 0;
-      for (int k = (from + 1) % n; k != to; k = (k + 1) % n) count += anterior_nodes.count(loop[k]) ? 1 : 0;
+      for (int k = (from + 1) % n; k != to; k = (k + 1) % n)
+        count += anterior_nodes.count(loop[k]) ? 1 : 0;
       return count;
     };
     const int count1 = anterior_count(i1, i2);
     const int count2 = anterior_count(i2, i1);
     const bool arc1_anterior =
-        inputs.frame ? true
-        : count1 != count2
-            ? count1 > count2
-            : forward_arc(mesh, loop, i1, i2) <= forward_arc(mesh, loop, i2, i1);
+        inputs.frame       ? true
+        : count1 != count2 ? count1 > count2
+                           : forward_arc(mesh, loop, i1, i2) <= forward_arc(mesh, loop, i2, i1);
     posteromedial = arc1_anterior ? ends[0] : ends[1];
     anterolateral = arc1_anterior ? ends[1] : ends[0];
     if (!inputs.annulus_start) loop = rotated(loop, posteromedial);
@@ -252,7 +259,8 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
     const std::vector<double> arc = cumulative_arc_length(points);
     const double perimeter = closed_loop_perimeter(points);
     const double anterior_arc = arc[index_in(from_commissure, landmarks.commissure_anterolateral)];
-    landmarks.anterior_midpoint = from_commissure[nearest_by_arc(arc, perimeter, 0.5 * anterior_arc)];
+    landmarks.anterior_midpoint =
+        from_commissure[nearest_by_arc(arc, perimeter, 0.5 * anterior_arc)];
     landmarks.posterior_midpoint = from_commissure[nearest_by_arc(
         arc, perimeter, anterior_arc + 0.5 * (perimeter - anterior_arc))];
     if (inputs.trigones) {
@@ -282,11 +290,12 @@ ValveLandmarks imported_landmarks(MeshSource* working, const LandmarkInputs& inp
     const Vec3& anchor = mesh.nodes[loop.front()];
     int nearest = members.front();
     for (int node : members)
-      if ((mesh.nodes[node] - anchor).norm() < (mesh.nodes[nearest] - anchor).norm()) nearest = node;
+      if ((mesh.nodes[node] - anchor).norm() < (mesh.nodes[nearest] - anchor).norm())
+        nearest = node;
     const bool listed = is_edge_loop(mesh, inputs.leaflet_shells, members);
     std::vector<int> edge = listed ? members
-                                   : boundary_loop(*working, inputs.leaflet_shells, members, nearest,
-                                                   inputs.free_edge_what);
+                                   : boundary_loop(*working, inputs.leaflet_shells, members,
+                                                   nearest, inputs.free_edge_what);
     landmarks.free_edge_loop = counter_clockwise(mesh, std::move(edge), z);
   }
   return landmarks;

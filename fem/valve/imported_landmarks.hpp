@@ -39,12 +39,12 @@ namespace valveplan::fem {
 struct LandmarkInputs {
   ValveKind kind = ValveKind::mitral;
   std::vector<int> leaflet_shells;
-  std::vector<int> anterior_shells;      ///< may be empty
-  std::vector<int> annulus_members;      ///< in the set's order
-  std::string annulus_what;              ///< e.g. "node set 'annulus'" (messages)
-  std::string annulus_order = "auto";    ///< "auto" | "listed" | "boundary"
-  std::optional<int> annulus_start;      ///< node index (a member)
-  std::vector<int> papillary_nodes;      ///< all papillary tip nodes (may be empty)
+  std::vector<int> anterior_shells;          ///< may be empty
+  std::vector<int> annulus_members;          ///< in the set's order
+  std::string annulus_what;                  ///< e.g. "node set 'annulus'" (messages)
+  std::string annulus_order = "auto";        ///< "auto" | "listed" | "boundary"
+  std::optional<int> annulus_start;          ///< node index (a member)
+  std::vector<int> papillary_nodes;          ///< all papillary tip nodes (may be empty)
   std::vector<int> papillary_anterolateral;  ///< optional groups (mitral)
   std::vector<int> papillary_posteromedial;
   std::optional<std::vector<int>> commissures;  ///< 2 annulus nodes (mitral)

@@ -23,7 +23,8 @@ struct EdgeUse {
 
 using EdgeKey = std::pair<int, int>;
 
-std::map<EdgeKey, std::vector<EdgeUse>> edge_uses(const Mesh& mesh, const std::vector<int>& shells) {
+std::map<EdgeKey, std::vector<EdgeUse>> edge_uses(const Mesh& mesh,
+                                                  const std::vector<int>& shells) {
   std::map<EdgeKey, std::vector<EdgeUse>> uses;
   for (int e : shells) {
     const ShellElement& shell = mesh.shells[e];
@@ -55,7 +56,8 @@ void check_shell_surface(const MeshSource& source, const std::vector<int>& shell
   for (const auto& [edge, list] : uses) {
     if (list.size() <= 2) continue;
     std::string names;
-    for (const EdgeUse& use : list) names += (names.empty() ? "" : ", ") + element_name(source, use.shell);
+    for (const EdgeUse& use : list)
+      names += (names.empty() ? "" : ", ") + element_name(source, use.shell);
     throw InputError(file, source.shells[list[2].shell].line,
                      "non-manifold " + what + ": the edge between nodes " +
                          node_name(source, edge.first) + " and " + node_name(source, edge.second) +
@@ -96,8 +98,8 @@ void check_shell_surface(const MeshSource& source, const std::vector<int>& shell
         } else if (found->second != expected) {
           throw InputError(file, source.shells[next.shell].line,
                            "the " + what + " cannot be oriented consistently (a Möbius-like " +
-                               "patch) around " + element_name(source, next.shell) +
-                               " and " + element_name(source, shell));
+                               "patch) around " + element_name(source, next.shell) + " and " +
+                               element_name(source, shell));
         }
       }
     }
@@ -116,14 +118,16 @@ void check_shell_surface(const MeshSource& source, const std::vector<int>& shell
     }
     for (const Neighbour& next : neighbours[first]) {
       if (!next.same_direction) continue;
-      throw InputError(
-          file, source.shells[first].line,
-          element_name(source, first) + " is inverted: its normal is opposite to its "
-              "neighbours' (" + element_name(source, next.shell) + " runs the shared edge " +
-              node_name(source, next.edge.first) + "-" + node_name(source, next.edge.second) +
-              " in the same direction); " + std::to_string(count) + " of " +
-              std::to_string(patch.size()) + " shells of this " + what +
-              " patch are flipped: reverse their node order");
+      throw InputError(file, source.shells[first].line,
+                       element_name(source, first) +
+                           " is inverted: its normal is opposite to its "
+                           "neighbours' (" +
+                           element_name(source, next.shell) + " runs the shared edge " +
+                           node_name(source, next.edge.first) + "-" +
+                           node_name(source, next.edge.second) + " in the same direction); " +
+                           std::to_string(count) + " of " + std::to_string(patch.size()) +
+                           " shells of this " + what +
+                           " patch are flipped: reverse their node order");
     }
     VP_CHECK(false, "an inverted shell has a disagreeing neighbour");
   }
@@ -152,7 +156,8 @@ bool is_edge_loop(const Mesh& mesh, const std::vector<int>& shells, const std::v
 }
 
 std::vector<int> boundary_loop(const MeshSource& source, const std::vector<int>& shells,
-                               const std::vector<int>& members, int start, const std::string& what) {
+                               const std::vector<int>& members, int start,
+                               const std::string& what) {
   const std::string file = source.file.string();
   const std::set<int> member_set(members.begin(), members.end());
   std::map<int, std::vector<int>> next;
@@ -167,7 +172,8 @@ std::vector<int> boundary_loop(const MeshSource& source, const std::vector<int>&
       throw InputError(file, source.nodes[node].line,
                        what + ": node " + node_name(source, node) +
                            " has no boundary edge of the leaflet surface to another node of the "
-                           "set on " + (next[node].empty() ? "one" : "the other") +
+                           "set on " +
+                           (next[node].empty() ? "one" : "the other") +
                            " side, so the set is not a loop along the surface's boundary");
     if (next[node].size() > 1 || incoming[node] > 1)
       throw InputError(file, source.nodes[node].line,

@@ -9,6 +9,11 @@
 
 namespace valveplan::fem {
 
+ValveFebioOptions::ValveFebioOptions() {
+  pressure = PressureSpec{13.332, "", false, "ramp"};
+  contact.enabled = true;
+}
+
 ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
   if (scenario.steps.size() > 1)
     throw ConfigError("steps", "the FEBio export writes one step; the scenario has " +
@@ -30,8 +35,8 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
 FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options) {
   const Mesh& mesh = valve.mesh;
   FebioExport model;
-  model.title = "ValvePlan valve '" + valve.name + "' (" + std::string(valve_kind_name(valve.kind)) +
-                ")";
+  model.title =
+      "ValvePlan valve '" + valve.name + "' (" + std::string(valve_kind_name(valve.kind)) + ")";
   model.thickness = options.thickness;
   model.material = options.material;
   const std::string leaflets = mesh.shell_sets.count("leaflets") ? "leaflets" : "";

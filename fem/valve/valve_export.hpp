@@ -21,15 +21,16 @@ namespace valveplan::fem {
 /// the atrial-side normals), leaflet self- and mutual contact, annulus and papillary tips
 /// pinned, one step 0 -> 1.
 struct ValveFebioOptions {
+  /// The defaults (defined out of line: GCC 12 warns falsely, -Wmaybe-uninitialized, about
+  /// temporaries of an aggregate initialized inline).
+  ValveFebioOptions();
+
   double thickness = 0.396;  ///< leaflet thickness h [mm]
   MaterialSpec material;
-  /// Pressure on the leaflets; surface empty = shell set "leaflets" (or all shells).
-  std::optional<PressureSpec> pressure = PressureSpec{13.332, "", false, "ramp"};
-  ContactSpec contact = [] {
-    ContactSpec spec;
-    spec.enabled = true;
-    return spec;
-  }();  ///< surfaces empty = shell set "leaflets" (or all shells)
+  /// Pressure on the leaflets (default 13.332 kPa, closing, curve "ramp"); surface empty =
+  /// shell set "leaflets" (or all shells).
+  std::optional<PressureSpec> pressure;
+  ContactSpec contact;        ///< enabled by default; surfaces empty = "leaflets" (or all shells)
   bool pin_annulus = true;    ///< zero displacement on node set "annulus"
   bool pin_papillary = true;  ///< zero displacement on node set "papillary_tips"
   std::vector<BoundarySpec> boundaries;  ///< further conditions (after the pins)

@@ -40,7 +40,10 @@ class ValveImport {
  public:
   ValveImport(const MeshSource& source, const ValveSideFile& side,
               const std::map<std::string, FebioSpringLaw>& laws)
-      : working_(source), side_(side), laws_(laws), file_(source.file.string()),
+      : working_(source),
+        side_(side),
+        laws_(laws),
+        file_(source.file.string()),
         mesh_(working_.mesh) {
     for (int i = 0; i < mesh_.node_count(); ++i) node_of_id_[working_.nodes[i].id] = i;
   }
@@ -67,7 +70,8 @@ class ValveImport {
   int node_of_id(long long id, const std::string& key) const {
     const auto it = node_of_id_.find(id);
     if (it == node_of_id_.end())
-      throw ConfigError(key, "node " + std::to_string(id) + " is not in " + file_ + side_key_where());
+      throw ConfigError(key,
+                        "node " + std::to_string(id) + " is not in " + file_ + side_key_where());
     return it->second;
   }
 
@@ -128,7 +132,8 @@ void ValveImport::choose_leaflets() {
   }
   mesh_.shell_sets["leaflets"] = leaflet_shells_;
   for (int e : leaflet_shells_)
-    for (int a = 0; a < mesh_.shells[e].node_count(); ++a) leaflet_nodes_.insert(mesh_.shells[e].nodes[a]);
+    for (int a = 0; a < mesh_.shells[e].node_count(); ++a)
+      leaflet_nodes_.insert(mesh_.shells[e].nodes[a]);
   check_shell_surface(working_, leaflet_shells_, "leaflet surface");
 }
 
@@ -178,8 +183,10 @@ void ValveImport::check_chordae() {
   for (int s : chords_) {
     std::array<int, 2>& spring = mesh_.springs[s];
     const SourceEntity& where = working_.springs[s];
-    const std::string chord = "chord (" + working_.spring_name() + " " + std::to_string(where.id) + ")";
-    const bool on_leaflet[2] = {leaflet_nodes_.count(spring[0]) > 0, leaflet_nodes_.count(spring[1]) > 0};
+    const std::string chord =
+        "chord (" + working_.spring_name() + " " + std::to_string(where.id) + ")";
+    const bool on_leaflet[2] = {leaflet_nodes_.count(spring[0]) > 0,
+                                leaflet_nodes_.count(spring[1]) > 0};
     if (!on_leaflet[0] && !on_leaflet[1])
       throw InputError(file_, where.line,
                        chord + " connects nodes " + node_name(spring[0]) + " and " +
@@ -220,13 +227,14 @@ void ValveImport::choose_annulus(LandmarkInputs* inputs) const {
   for (int node : members)
     if (std::find(unique.begin(), unique.end(), node) == unique.end()) unique.push_back(node);
   if (unique.size() < 3)
-    throw InputError(file_, 0, inputs->annulus_what + " has " + std::to_string(unique.size()) +
-                                   " nodes; an annulus loop needs at least 3");
+    throw InputError(file_, 0,
+                     inputs->annulus_what + " has " + std::to_string(unique.size()) +
+                         " nodes; an annulus loop needs at least 3");
   for (int node : unique)
     if (!leaflet_nodes_.count(node))
-      throw InputError(file_, working_.nodes[node].line,
-                       inputs->annulus_what + ": node " + node_name(node) +
-                           " is not on a leaflet shell");
+      throw InputError(
+          file_, working_.nodes[node].line,
+          inputs->annulus_what + ": node " + node_name(node) + " is not on a leaflet shell");
   inputs->annulus_members = unique;
   inputs->annulus_order = side_.annulus_order;
   if (side_.annulus_start) {
@@ -240,8 +248,8 @@ void ValveImport::choose_annulus(LandmarkInputs* inputs) const {
 
 void ValveImport::landmark_sets(LandmarkInputs* inputs) const {
   const std::set<int> annulus(inputs->annulus_members.begin(), inputs->annulus_members.end());
-  auto pair_set = [&](const std::string& side_name, const char* default_name, const char* key)
-      -> std::optional<std::vector<int>> {
+  auto pair_set = [&](const std::string& side_name, const char* default_name,
+                      const char* key) -> std::optional<std::vector<int>> {
     if (inputs->kind != ValveKind::mitral) return std::nullopt;
     const std::string name = side_name.empty() ? std::string(default_name) : side_name;
     if (side_name.empty() && !mesh_.node_sets.count(default_name)) return std::nullopt;
@@ -258,7 +266,8 @@ void ValveImport::landmark_sets(LandmarkInputs* inputs) const {
   inputs->commissures = pair_set(side_.commissure_set, "commissures", "landmarks.commissures");
   inputs->trigones = pair_set(side_.trigone_set, "trigones", "landmarks.trigones");
   if (!side_.free_edge_set.empty()) {
-    inputs->free_edge = named_set(mesh_.node_sets, side_.free_edge_set, "landmarks.free_edge", "node");
+    inputs->free_edge =
+        named_set(mesh_.node_sets, side_.free_edge_set, "landmarks.free_edge", "node");
     inputs->free_edge_what = "free-edge node set '" + side_.free_edge_set + "'";
   } else if (mesh_.node_sets.count("free_edge")) {
     inputs->free_edge = mesh_.node_sets.at("free_edge");
@@ -278,9 +287,9 @@ void ValveImport::landmark_sets(LandmarkInputs* inputs) const {
   if (inputs->free_edge)
     for (int node : *inputs->free_edge)
       if (!leaflet_nodes_.count(node))
-        throw InputError(file_, working_.nodes[node].line,
-                         inputs->free_edge_what + ": node " + node_name(node) +
-                             " is not on a leaflet shell");
+        throw InputError(
+            file_, working_.nodes[node].line,
+            inputs->free_edge_what + ": node " + node_name(node) + " is not on a leaflet shell");
 }
 
 void ValveImport::chord_groups(ValveModel* valve) {
@@ -292,12 +301,13 @@ void ValveImport::chord_groups(ValveModel* valve) {
   };
   std::vector<Group> groups;
   std::map<int, std::string> owner;  // spring -> group
-  auto claim = [&](const std::string& name, const std::vector<int>& springs, const std::string& key) {
+  auto claim = [&](const std::string& name, const std::vector<int>& springs,
+                   const std::string& key) {
     for (int s : springs) {
       const auto [it, fresh] = owner.emplace(s, name);
       if (!fresh)
-        throw ConfigError(key, "chord groups '" + it->second + "' and '" + name +
-                                   "' share " + working_.spring_name() + " " +
+        throw ConfigError(key, "chord groups '" + it->second + "' and '" + name + "' share " +
+                                   working_.spring_name() + " " +
                                    std::to_string(working_.springs[s].id) +
                                    "; the groups must be disjoint" + side_key_where());
     }
@@ -309,16 +319,18 @@ void ValveImport::chord_groups(ValveModel* valve) {
       for (int s : springs)
         if (!chords.count(s))
           throw ConfigError(entry.key + ".spring_set",
-                            "spring set '" + entry.spring_set + "' holds " + working_.spring_name() +
-                                " " + std::to_string(working_.springs[s].id) +
-                                ", which is not a chord" + side_key_where());
+                            "spring set '" + entry.spring_set + "' holds " +
+                                working_.spring_name() + " " +
+                                std::to_string(working_.springs[s].id) + ", which is not a chord" +
+                                side_key_where());
       claim(entry.spring_set, springs, entry.key + ".spring_set");
       groups.push_back({entry.spring_set, &entry});
     }
   } else {
     std::vector<std::string> candidates;
     for (const auto& [name, springs] : mesh_.spring_sets)
-      if (name != "chordae" && !springs.empty() && is_subset(springs, chords)) candidates.push_back(name);
+      if (name != "chordae" && !springs.empty() && is_subset(springs, chords))
+        candidates.push_back(name);
     bool disjoint = true;
     std::set<int> seen;
     for (const std::string& name : candidates)
@@ -352,9 +364,11 @@ void ValveImport::chord_groups(ValveModel* valve) {
       } else if (!side_.chord_stiffness || !side_.chord_slack) {
         throw InputError(file_, law->second.line,
                          "discrete material '" + law->second.material + "' of discrete set '" +
-                             group.name + "' cannot be a ValvePlan chord law: " +
-                             law->second.reason + "; give its stiffness and slack in the side "
-                             "file ([[chordae.group]] spring_set = \"" + group.name + "\")");
+                             group.name +
+                             "' cannot be a ValvePlan chord law: " + law->second.reason +
+                             "; give its stiffness and slack in the side "
+                             "file ([[chordae.group]] spring_set = \"" +
+                             group.name + "\")");
       }
     }
     if (group.entry && group.entry->stiffness) stiffness = *group.entry->stiffness;
@@ -376,7 +390,8 @@ void ValveImport::detect_grid(ValveModel* valve) const {
   auto node = [&](int i, int j) { return j * n + ((i % n) + n) % n; };
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) {
-      const std::array<int, 4> expected{node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
+      const std::array<int, 4> expected{node(i, j), node(i + 1, j), node(i + 1, j + 1),
+                                        node(i, j + 1)};
       if (mesh_.shells[j * n + i].nodes != expected) return;
     }
   valve->circumferential_divisions = n;

@@ -59,7 +59,7 @@ struct ValveModel {
   /// is not laid out as the generator's grid (then leaflet_node/leaflet_shell must not be
   /// called).
   int circumferential_divisions = 0;
-  int radial_divisions = 0;           ///< M: element rows from the annulus to the free edge
+  int radial_divisions = 0;  ///< M: element rows from the annulus to the free edge
   /// The parameters the valve was generated with (defaults for an imported valve).
   MitralValveParameters parameters;
 

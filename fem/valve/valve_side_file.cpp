@@ -3,12 +3,12 @@
 // ranges); JSON values carry no line numbers, so their messages name the file only.
 #include "fem/valve/valve_side_file.hpp"
 
+#include <toml++/toml.h>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "fem/core/check.hpp"
 #include "fem/io/text_parsing.hpp"
@@ -105,9 +105,12 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
     const TomlTableReader valve(*table, "valve", name, {"name", "kind"});
     side.name = valve.string("name").value_or("");
     if (const std::optional<std::string> kind = valve.string("kind")) {
-      if (*kind == "mitral") side.kind = ValveKind::mitral;
-      else if (*kind == "tricuspid") side.kind = ValveKind::tricuspid;
-      else valve.fail("kind", "must be \"mitral\" or \"tricuspid\", got \"" + *kind + "\"");
+      if (*kind == "mitral")
+        side.kind = ValveKind::mitral;
+      else if (*kind == "tricuspid")
+        side.kind = ValveKind::tricuspid;
+      else
+        valve.fail("kind", "must be \"mitral\" or \"tricuspid\", got \"" + *kind + "\"");
     }
   }
 
@@ -146,9 +149,9 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
   }
 
   if (const toml::table* table = root.table("leaflets")) {
-    const TomlTableReader leaflets(*table, "leaflets", name,
-                                   {"shell_set", "anterior", "posterior", "septal", "commissural",
-                                    "segments"});
+    const TomlTableReader leaflets(
+        *table, "leaflets", name,
+        {"shell_set", "anterior", "posterior", "septal", "commissural", "segments"});
     side.leaflet_set = required_set_name(leaflets, "shell_set");
     for (const char* leaflet : {"anterior", "posterior", "septal", "commissural"}) {
       const std::string set = required_set_name(leaflets, leaflet);
@@ -182,7 +185,8 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
       entry.slack = non_negative(group, "slack");
       for (const SideFileChordGroup& earlier : side.chord_groups)
         if (earlier.spring_set == entry.spring_set)
-          group.fail("spring_set", "names '" + entry.spring_set + "' again (see " + earlier.key + ")");
+          group.fail("spring_set",
+                     "names '" + entry.spring_set + "' again (see " + earlier.key + ")");
       side.chord_groups.push_back(std::move(entry));
     }
   }
@@ -221,9 +225,9 @@ ValveSideFile parse_valve_side_file(std::string_view text, bool json,
 ValveSideFile read_valve_side_file(const std::filesystem::path& file) {
   const std::string extension = to_lower(file.extension().string());
   if (extension != ".toml" && extension != ".json")
-    throw InputError(file.string(), 0,
-                     "unknown side file format '" + file.extension().string() +
-                         "' (supported: .toml, .json)");
+    throw InputError(
+        file.string(), 0,
+        "unknown side file format '" + file.extension().string() + "' (supported: .toml, .json)");
   std::ifstream input(file, std::ios::binary);
   if (!input) throw InputError(file.string(), 0, "cannot open the valve side file for reading");
   std::ostringstream text;

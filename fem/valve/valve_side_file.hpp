@@ -38,8 +38,8 @@ struct SideFileChordGroup {
 
 /// What a side file says. Empty strings / vectors and nullopt mean "not given".
 struct ValveSideFile {
-  std::filesystem::path source;  ///< the side file; empty when there is none
-  std::string name;              ///< valve.name
+  std::filesystem::path source;   ///< the side file; empty when there is none
+  std::string name;               ///< valve.name
   std::optional<ValveKind> kind;  ///< valve.kind
 
   std::string annulus_set;                 ///< annulus.node_set
@@ -51,13 +51,13 @@ struct ValveSideFile {
   std::string papillary_anterolateral;      ///< papillary.anterolateral (node set)
   std::string papillary_posteromedial;      ///< papillary.posteromedial (node set)
 
-  std::string leaflet_set;                       ///< leaflets.shell_set
-  std::map<std::string, std::string> leaflets;   ///< anterior/posterior/septal/commissural -> set
-  std::map<std::string, std::string> segments;   ///< leaflets.segments: region name -> set
+  std::string leaflet_set;                      ///< leaflets.shell_set
+  std::map<std::string, std::string> leaflets;  ///< anterior/posterior/septal/commissural -> set
+  std::map<std::string, std::string> segments;  ///< leaflets.segments: region name -> set
 
-  std::vector<std::string> chordae_sets;   ///< chordae.spring_sets
-  std::optional<double> chord_stiffness;   ///< chordae.stiffness [N/mm]
-  std::optional<double> chord_slack;       ///< chordae.slack [mm]
+  std::vector<std::string> chordae_sets;         ///< chordae.spring_sets
+  std::optional<double> chord_stiffness;         ///< chordae.stiffness [N/mm]
+  std::optional<double> chord_slack;             ///< chordae.slack [mm]
   std::vector<SideFileChordGroup> chord_groups;  ///< [[chordae.group]]
 
   std::string commissure_set;  ///< landmarks.commissures

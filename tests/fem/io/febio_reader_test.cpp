@@ -105,7 +105,7 @@ TEST(FebioReader, ReadsAnFebio4Mesh) {
   EXPECT_EQ(febio.source.spring_name(), "discrete element");
   EXPECT_EQ(febio.source.springs[1].line, 30);
   EXPECT_EQ(mesh.node_sets.at("valve"), (std::vector<int>{1, 0, 2, 3, 4, 5}));  // file order
-  EXPECT_EQ(mesh.node_sets.at("annulus"), (std::vector<int>{3, 0, 1}));  // order kept
+  EXPECT_EQ(mesh.node_sets.at("annulus"), (std::vector<int>{3, 0, 1}));         // order kept
   EXPECT_EQ(mesh.shell_sets.at("anterior"), (std::vector<int>{0}));
   EXPECT_EQ(mesh.shell_sets.at("posterior"), (std::vector<int>{1}));
   EXPECT_EQ(mesh.shell_sets.at("leaflets"), (std::vector<int>{0, 1}));
@@ -134,11 +134,11 @@ std::string replaced(const std::string& from, const std::string& to) {
 
 TEST(FebioReader, DecodesSpringLaws) {
   // Scaled, with a zero-force prefix of two points: f_s = 0.5 x 0.06 / 1.
-  const FebioMesh weak = parse_febio(
-      replaced("<points><pt>0,0</pt><pt>1,0.06</pt></points>",
-               "<interpolate>LINEAR</interpolate><extend>EXTRAPOLATE</extend>"
-               "<points><pt>-2,0</pt><pt>0,0</pt><pt>1,0.06</pt></points>"),
-      "valve.feb");
+  const FebioMesh weak =
+      parse_febio(replaced("<points><pt>0,0</pt><pt>1,0.06</pt></points>",
+                           "<interpolate>LINEAR</interpolate><extend>EXTRAPOLATE</extend>"
+                           "<points><pt>-2,0</pt><pt>0,0</pt><pt>1,0.06</pt></points>"),
+                  "valve.feb");
   EXPECT_TRUE(weak.spring_laws.at("strut").representable) << weak.spring_laws.at("strut").reason;
   EXPECT_NEAR(weak.spring_laws.at("strut").stiffness, 0.03, 1e-15);
   EXPECT_NEAR(weak.spring_laws.at("strut").slack, 0.0, 1e-15);
@@ -148,14 +148,15 @@ TEST(FebioReader, DecodesSpringLaws) {
   EXPECT_NE(bent.spring_laws.at("marginal").reason.find("not linear"), std::string::npos);
 
   const FebioMesh tension = parse_febio(
-      replaced(R"(<discrete_material id="2" name="weak" type="nonlinear spring">)",
-               R"(<discrete_material id="2" name="weak" type="tension-only linear spring"><E>0.07</E>)"),
+      replaced(
+          R"(<discrete_material id="2" name="weak" type="nonlinear spring">)",
+          R"(<discrete_material id="2" name="weak" type="tension-only linear spring"><E>0.07</E>)"),
       "valve.feb");
   EXPECT_TRUE(tension.spring_laws.at("strut").representable);
   EXPECT_DOUBLE_EQ(tension.spring_laws.at("strut").stiffness, 0.07);
 
-  const FebioMesh strain =
-      parse_febio(replaced("<measure>elongation</measure>", "<measure>strain</measure>"), "valve.feb");
+  const FebioMesh strain = parse_febio(
+      replaced("<measure>elongation</measure>", "<measure>strain</measure>"), "valve.feb");
   EXPECT_FALSE(strain.spring_laws.at("marginal").representable);
   EXPECT_NE(strain.spring_laws.at("marginal").reason.find("strain"), std::string::npos);
 }
@@ -227,7 +228,8 @@ TEST(FebioReader, MalformedInputNamesFileAndLine) {
   error = parse_error(replaced(R"(<node id="40">)", R"(<node id="20">)"));
   EXPECT_NE(std::string(error.what()).find("duplicate node id 20"), std::string::npos);
 
-  error = parse_error(replaced("<elem id=\"1\">10,20,30,40</elem>", "<elem id=\"1\">10,20,30</elem>"));
+  error =
+      parse_error(replaced("<elem id=\"1\">10,20,30,40</elem>", "<elem id=\"1\">10,20,30</elem>"));
   EXPECT_EQ(error.line(), 14);
   EXPECT_NE(std::string(error.what()).find("expected 4 nodes"), std::string::npos);
   error = parse_error(replaced(R"(<Elements type="tri3" name="posterior">)",

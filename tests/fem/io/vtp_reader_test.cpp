@@ -129,7 +129,8 @@ TEST(VtpReader, MalformedInputNamesFileAndLine) {
   InputError error = parse_error(with("0 1 2</DataArray>", "0 1 7</DataArray>"));
   EXPECT_EQ(error.file(), "model.vtp");
   EXPECT_EQ(error.line(), 9);
-  EXPECT_NE(std::string(error.what()).find("references point 7"), std::string::npos) << error.what();
+  EXPECT_NE(std::string(error.what()).find("references point 7"), std::string::npos)
+      << error.what();
 
   error = parse_error(with("1 0 0  0 1 0", "1 0 x  0 1 0"));
   EXPECT_EQ(error.line(), 6);
@@ -142,13 +143,13 @@ TEST(VtpReader, MalformedInputNamesFileAndLine) {
   error = parse_error(with(R"(format="ascii">3</DataArray>)", R"(format="ascii">4</DataArray>)"));
   EXPECT_EQ(error.line(), 10);  // offset past the connectivity array
 
-  error = parse_error(with(R"(NumberOfPoints="3" NumberOfPolys="1">)",
-                           R"(NumberOfPoints="4" NumberOfPolys="1">)"));
+  error = parse_error(
+      with(R"(NumberOfPoints="3" NumberOfPolys="1">)", R"(NumberOfPoints="4" NumberOfPolys="1">)"));
   EXPECT_NE(std::string(error.what()).find("Points has 9 values, expected 12"), std::string::npos)
       << error.what();
 
-  error = parse_error(with(R"(type="Float32" NumberOfComponents="3")",
-                           R"(type="Float16" NumberOfComponents="3")"));
+  error = parse_error(
+      with(R"(type="Float32" NumberOfComponents="3")", R"(type="Float16" NumberOfComponents="3")"));
   EXPECT_NE(std::string(error.what()).find("unsupported type 'Float16'"), std::string::npos);
 
   error = parse_error(with(R"(type="PolyData")", R"(type="UnstructuredGrid")"));

@@ -80,7 +80,9 @@ inline void expect_same_valve(const fem::ValveModel& actual, const fem::ValveMod
   EXPECT_LE((a.annular_plane.centroid - b.annular_plane.centroid).norm(), 1e-9);
   EXPECT_LE((a.annular_plane.normal - b.annular_plane.normal).norm(), 1e-9);
   EXPECT_LE((a.frame.axes - b.frame.axes).norm(), frame_tolerance);
-  if (frame_tolerance <= 1e-9) EXPECT_LE((a.frame.origin - b.frame.origin).norm(), 1e-9);
+  if (frame_tolerance <= 1e-9) {
+    EXPECT_LE((a.frame.origin - b.frame.origin).norm(), 1e-9);
+  }
   EXPECT_EQ(actual.chord_stiffness, expected.chord_stiffness);
   EXPECT_EQ(actual.chord_slack, expected.chord_slack);
   EXPECT_EQ(actual.circumferential_divisions, expected.circumferential_divisions);

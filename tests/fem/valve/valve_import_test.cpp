@@ -125,7 +125,7 @@ TEST(ValveImport, LeafletsFacingTheVentricleAreFlippedAndChordEndsSwapped) {
   for (auto& spring : mesh.springs) std::swap(spring[0], spring[1]);
   std::vector<int>& annulus = mesh.node_sets.at("annulus");
   std::reverse(annulus.begin() + 1, annulus.end());  // clockwise as listed
-  mesh.node_sets.erase("papillary_tips");           // tips found from the chordae
+  mesh.node_sets.erase("papillary_tips");            // tips found from the chordae
   const ValveModel valve = valve_from_mesh(source_of(mesh), {});
   const Mesh original = test::tricuspid_test_mesh(36, 4);
   for (std::size_t e = 0; e < original.shells.size(); ++e)
@@ -300,10 +300,10 @@ TEST(ValveImport, RefusesChordsOffTheLeafletsAndPapillarySets) {
   mesh.nodes.emplace_back(0.0, 0.0, -30.0);
   mesh.springs[3][0] = loose;  // a chord hanging from a node in no papillary set
   InputError error = import_error(mesh);
-  EXPECT_NE(message(error).find("chord (element 148) is attached to node " +
-                                std::to_string(loose + 1) +
-                                ", which is neither on a leaflet shell nor in a papillary node set"),
-            std::string::npos)
+  EXPECT_NE(
+      message(error).find("chord (element 148) is attached to node " + std::to_string(loose + 1) +
+                          ", which is neither on a leaflet shell nor in a papillary node set"),
+      std::string::npos)
       << error.what();
   mesh = test::tricuspid_test_mesh(36, 4);
   mesh.springs[0] = {mesh.node_count() - 1, mesh.node_count() - 2};  // tip to tip

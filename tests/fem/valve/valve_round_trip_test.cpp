@@ -6,7 +6,6 @@
 // the model around the mesh (material, springs, pressure sign, contact, pins).
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "fem/core/check.hpp"
@@ -32,16 +31,12 @@ const ValveModel& prolapse_valve() {
 
 void write(const ValveModel& valve, const std::filesystem::path& file) {
   const std::string extension = file.extension().string();
-  if (extension == ".feb") write_valve_feb(valve, ValveFebioOptions{}, file);
-  else if (extension == ".inp") write_valve_inp(valve, file);
-  else write_valve_vtk(valve, file);
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream input(file);
-  std::ostringstream text;
-  text << input.rdbuf();
-  return text.str();
+  if (extension == ".feb")
+    write_valve_feb(valve, ValveFebioOptions{}, file);
+  else if (extension == ".inp")
+    write_valve_inp(valve, file);
+  else
+    write_valve_vtk(valve, file);
 }
 
 class ValveRoundTrip : public ::testing::TestWithParam<std::string> {
@@ -128,7 +123,8 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   has("<load_controller id=\"1\" name=\"ramp\" type=\"loadcurve\">");
   has("<DiscreteSet name=\"chordae\">");
   // The chordae set lists every spring in order and comes first.
-  EXPECT_LT(text.find("<DiscreteSet name=\"chordae\">"), text.find("<DiscreteSet name=\"basal_P1\">"));
+  EXPECT_LT(text.find("<DiscreteSet name=\"chordae\">"),
+            text.find("<DiscreteSet name=\"basal_P1\">"));
 
   // Scenario options: no pins (the scenario's own conditions), neo-Hookean, no contact.
   Scenario scenario;
