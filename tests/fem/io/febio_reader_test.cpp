@@ -212,6 +212,28 @@ TEST(FebioReader, ReadsFebio25SetSyntaxAndLoadCurveLaws) {
   EXPECT_EQ(law.material, "1");
 }
 
+TEST(FebioReader, Line2ElementsAreSpringsAndShareIdsWithShells) {
+  const std::string text = replaced(R"(<NodeSet name="annulus">)",
+                                    R"(<Elements type="line2" name="truss">
+      <elem id="7">60,40</elem>
+    </Elements>
+    <ElementSet name="mixed">1,7</ElementSet>
+    <NodeSet name="annulus">)");
+  const FebioMesh febio = parse_febio(text, "valve.feb");
+  const Mesh& mesh = febio.source.mesh;
+  // The line2 element comes first; the discrete pair 60-40 is the same spring.
+  ASSERT_EQ(mesh.springs.size(), 2u);
+  EXPECT_EQ(mesh.springs[0], (std::array<int, 2>{5, 3}));
+  EXPECT_EQ(mesh.springs[1], (std::array<int, 2>{5, 2}));
+  EXPECT_EQ(febio.source.springs[0].id, 7);
+  EXPECT_EQ(febio.source.springs[1].id, 9);  // above the largest element id
+  EXPECT_EQ(febio.source.spring_name(), "element");
+  EXPECT_EQ(mesh.spring_sets.at("truss"), (std::vector<int>{0}));
+  EXPECT_EQ(mesh.spring_sets.at("strut"), (std::vector<int>{0, 1}));
+  EXPECT_EQ(mesh.shell_sets.at("mixed"), (std::vector<int>{0}));
+  EXPECT_EQ(mesh.spring_sets.at("mixed"), (std::vector<int>{0}));
+}
+
 TEST(FebioReader, MalformedInputNamesFileAndLine) {
   InputError error = parse_error(replaced("<delem>60,40</delem>", "<delem>60,99</delem>"));
   EXPECT_EQ(error.file(), "valve.feb");
@@ -260,6 +282,9 @@ TEST(FebioReader, MalformedInputNamesFileAndLine) {
   EXPECT_NE(std::string(error.what()).find("not an FEBio input file"), std::string::npos);
   error = parse_error(replaced("<Module type=\"solid\"/>", "<Include>other.feb</Include>"));
   EXPECT_EQ(error.line(), 3);
+  error = parse_error(replaced("<Mesh>", "<Mesh>\n    <Part name=\"p\"/>"));
+  EXPECT_EQ(error.line(), 5);
+  EXPECT_NE(std::string(error.what()).find("<Part> is not supported"), std::string::npos);
 }
 
 }  // namespace

@@ -249,6 +249,41 @@ TEST(ValveImport, SideFileErrorsNameTheKey) {
   }
 }
 
+TEST(ValveImport, AnnulusOrderKeysAndSegments) {
+  Mesh mesh = test::tricuspid_test_mesh(36, 4);
+  std::vector<int>& annulus = mesh.node_sets.at("annulus");
+  std::swap(annulus[3], annulus[4]);  // no longer an edge loop as listed
+  // "auto" and "boundary" walk the boundary; "listed" keeps the order as given.
+  const ValveModel walked =
+      valve_from_mesh(source_of(mesh), toml_side("[annulus]\norder = 'boundary'\n"));
+  EXPECT_EQ(walked.landmarks.annulus_loop,
+            test::tricuspid_test_mesh(36, 4).node_sets.at("annulus"));
+  EXPECT_EQ(valve_from_mesh(source_of(mesh), {}).landmarks.annulus_loop,
+            walked.landmarks.annulus_loop);
+  const ValveModel listed = valve_from_mesh(source_of(mesh), toml_side(R"(
+[annulus]
+order = "listed"
+[leaflets.segments]
+S1 = "septal"
+)"));
+  EXPECT_EQ(listed.landmarks.annulus_loop, annulus);
+  EXPECT_EQ(listed.mesh.shell_sets.at("S1"), mesh.shell_sets.at("septal"));
+}
+
+TEST(ValveImport, RefusesCommissureSetsThatAreNotTwoAnnulusNodes) {
+  Mesh mesh = builtin().mesh;
+  mesh.node_sets.at("commissures").push_back(5);
+  InputError error = import_error(mesh);
+  EXPECT_NE(
+      message(error).find("node set 'commissures' must hold exactly 2 annulus nodes (it has 3"),
+      std::string::npos)
+      << error.what();
+  mesh = builtin().mesh;
+  mesh.node_sets.at("commissures").back() = mesh.node_sets.at("free_edge").front();
+  error = import_error(mesh);
+  EXPECT_NE(message(error).find("not all on the annulus"), std::string::npos) << error.what();
+}
+
 TEST(ValveImport, RefusesAMeshWithoutAnnulus) {
   Mesh mesh = test::tricuspid_test_mesh(36, 4);
   mesh.node_sets.erase("annulus");
