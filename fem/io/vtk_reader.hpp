@@ -18,11 +18,14 @@ namespace valveplan::fem {
 ///    points (shells); 3 line, 4 polyline (springs); 1, 2 vertices (ignored); any other
 ///    type is rejected.
 ///  - POINT_DATA: every one-component array (SCALARS, or an array of a FIELD) named N
-///    defines node set N = the points where it is non-zero (no set when all are zero).
+///    defines node set N = the points where it is non-zero (no set when all are zero),
+///    ordered by increasing value (ties in point order: a 0/1 flag keeps point order).
 ///    VECTORS, NORMALS, TENSORS, ... and multi-component arrays are skipped.
 ///  - CELL_DATA: every one-component array N of an integer type, or of a real type whose
 ///    values are all whole numbers, defines for each distinct non-zero value v the set
-///    "N=v" of its cells: shells go to Mesh::shell_sets, springs to Mesh::spring_sets.
+///    "N=v" of its cells: shells go to Mesh::shell_sets, springs to Mesh::spring_sets. An
+///    array named "set:S" is a membership flag instead: its non-zero cells form set S
+///    (what write_vtk writes for every shell and spring set).
 ///    Cell order is VTK's: VERTICES, LINES, POLYGONS for POLYDATA; CELLS order otherwise.
 /// Elements are named in messages as "cell k", k the 1-based index in that cell order.
 /// Throws InputError(file, line, ...) for: unreadable file, BINARY files, unsupported
