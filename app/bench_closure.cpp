@@ -4,7 +4,8 @@
 // time shares of the energy terms, contact search, sparse assembly and factorization, and
 // the time of each clinical metric. Never fails on time.
 //   valveplan-bench-closure [--valve builtin:prolapse] [--mesh-size 1.0] [--damping C]
-//                           [--increment DT] [--rounds N] [--log on]
+//                           [--increment DT] [--rounds N] [--log on] [--out DIR]
+//                           [--set "generator_key = value"]...
 #include <omp.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
   int rounds = -1;
   bool log = false;
+  std::string out, settings;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;
@@ -41,11 +44,13 @@ int main(int argc, char** argv) {
     if (key == "--increment") increment = std::stod(value);
     if (key == "--rounds") rounds = std::stoi(value);
     if (key == "--log") log = value == "on";
+    if (key == "--out") out = value;
+    if (key == "--set") settings += value + "\n";
   }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
       parse_scenario("valve = \"" + valve_name + "\"\n[generator]\nmesh_size = " +
-                         std::to_string(mesh_size) + "\n",
+                         std::to_string(mesh_size) + "\n" + settings,
                      "bench_closure.toml");
   if (damping >= 0.0) scenario.solver.mass_damping = damping;
   if (increment > 0.0) scenario.steps.back().initial_increment = increment;
@@ -99,6 +104,22 @@ int main(int argc, char** argv) {
         "E1 p95 %.4f | S1 p95 %.1f kPa (%.3f s)\n",
         m.roa.area_cm2, m.roa.regions.size(), m.roa_seconds, m.contact.area_cm2,
         m.contact_seconds, m.e1_p95, m.s1_p95_kpa, m.statistics_seconds);
+    // Where the orifices are, in the valve frame (x: commissure to commissure, y: toward
+    // the anterior annulus, z: toward the atrium) [mm].
+    for (const OrificeRegion& region : m.roa.regions) {
+      const Vec3 local = valve.landmarks.frame.to_local(region.centroid);
+      std::printf("    orifice %.4f cm^2 at (%.1f, %.1f, %.1f) mm\n", region.area_cm2, local.x(),
+                  local.y(), local.z());
+    }
+    const VectorXd& x = result.positions.back();
+    double highest = -1e300;
+    for (int e : valve.mesh.shell_sets.at("P2"))
+      for (int k = 0; k < valve.mesh.shells[e].node_count(); ++k)
+        highest = std::max(highest, valve.landmarks.frame
+                                        .to_local(x.segment<3>(3 * valve.mesh.shells[e].nodes[k]))
+                                        .z());
+    std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
   }
+  if (!out.empty()) write_results(out, scenario, "", valve.mesh, result);
   return converged ? 0 : 1;
 }

@@ -6,6 +6,7 @@
 
 #include "fem/core/check.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
+#include "fem/valve/valve_import.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -52,8 +53,9 @@ ValveModel load_valve(const Scenario& scenario) {
   VP_CHECK(scenario.valve.has_value(), "load_valve needs a valve scenario");
   const ValveSpec& spec = *scenario.valve;
   if (spec.builtin) return builtin_valve(spec.source, spec.generator);
-  throw ConfigError("valve", "valve mesh files are not supported yet; use a built-in valve (" +
-                                 spec.source + ")");
+  return read_valve(spec.source, spec.landmarks.empty()
+                                     ? std::nullopt
+                                     : std::optional<std::filesystem::path>(spec.landmarks));
 }
 
 Scenario complete_valve_scenario(Scenario scenario, const ValveModel& valve) {
