@@ -2,19 +2,84 @@
 // GMRES for non-symmetric tangents, UMFPACK LU as the last resort.
 #include "fem/solver/linear_solver.hpp"
 
+#include <omp.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "fem/core/check.hpp"
 
 namespace valveplan::fem {
+namespace {
+
+// CHOLMOD 3 (SuiteSparse 5) clears and fills supernodes in OpenMP loops with a fixed team of
+// 4 threads (CHOLMOD_OMP_NUM_THREADS), whatever OMP_NUM_THREADS says; on a 2-core machine
+// that is one team start-up per large supernode and busy-waiting threads competing with the
+// factorization itself. With dynamic adjustment on, libgomp caps every team at nthreads-var
+// (and at the idle cores), so the program's thread setting holds inside CHOLMOD too.
+// dyn-var is a per-task ICV: this changes the calling thread only, for the scope.
+class ThreadSettingScope {
+ public:
+  ThreadSettingScope() : dynamic_(omp_get_dynamic()) { omp_set_dynamic(1); }
+  ~ThreadSettingScope() { omp_set_dynamic(dynamic_); }
+  ThreadSettingScope(const ThreadSettingScope&) = delete;
+  ThreadSettingScope& operator=(const ThreadSettingScope&) = delete;
+
+ private:
+  int dynamic_;
+};
+
+struct Asymmetry {
+  double largest_difference = 0.0;  ///< max |K(i,j) - K(j,i)|
+  double largest_entry = 0.0;       ///< max |K(i,j)|
+};
+
+// ||K - K^T||_max and ||K||_max in one pass over the compressed columns (sorted rows),
+// without forming K^T: each strictly lower entry (i, j) is paired with (j, i) through a
+// cursor per column i that walks that column's strictly upper entries in row order; an entry
+// without a mirror counts against zero.
+Asymmetry measure_asymmetry(const SparseMatrix& input) {
+  SparseMatrix compressed;
+  if (!input.isCompressed()) compressed = input;
+  const SparseMatrix& a = input.isCompressed() ? input : compressed;
+  const int n = static_cast<int>(a.cols());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
+  std::vector<int> cursor(outer, outer + n);
+  Asymmetry result;
+  const auto note_difference = [&](double d) {
+    result.largest_difference = std::max(result.largest_difference, std::abs(d));
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      result.largest_entry = std::max(result.largest_entry, std::abs(value[p]));
+      const int i = inner[p];
+      if (i <= j) continue;
+      int& c = cursor[i];  // (j, i) is in column i at row j < i
+      while (c < outer[i + 1] && inner[c] < j) note_difference(value[c++]);
+      if (c < outer[i + 1] && inner[c] == j)
+        note_difference(value[p] - value[c++]);
+      else
+        note_difference(value[p]);
+    }
+  }
+  for (int i = 0; i < n; ++i)  // strictly upper entries left without a mirror
+    for (int c = cursor[i]; c < outer[i + 1] && inner[c] < i; ++c) note_difference(value[c]);
+  return result;
+}
+
+}  // namespace
 
 struct LinearSolver::Impl {
   LinearSolverOptions options;
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> cholesky;
+  // Upper: CHOLMOD permutes an upper-stored matrix with one transpose, a lower one with two.
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper> cholesky;
   std::optional<Eigen::UmfPackLU<SparseMatrix>> lu;
   SparseMatrix matrix;  // the (unshifted) matrix, kept for GMRES
   bool symmetric = true;
@@ -136,6 +201,7 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
       if (timings) ++timings->factorizations;
     }
   } accounting{s.timings, start};
+  const ThreadSettingScope thread_setting;
   LinearSolveReport report;
   s.factored = false;
   s.using_lu = false;
@@ -143,18 +209,20 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   SparseMatrix symmetric_part;
   s.symmetric = true;
   if (!symmetric_hint) {
-    const SparseMatrix transpose = matrix.transpose();
-    const double scale = std::max(matrix.coeffs().cwiseAbs().maxCoeff(), 1e-300);
-    const SparseMatrix difference = matrix - transpose;
-    const double asymmetry =
-        difference.nonZeros() > 0 ? difference.coeffs().cwiseAbs().maxCoeff() : 0.0;
-    if (asymmetry > s.options.asymmetry_tolerance * scale) {
+    const Asymmetry measure = measure_asymmetry(matrix);
+    if (measure.largest_difference >
+        s.options.asymmetry_tolerance * std::max(measure.largest_entry, 1e-300)) {
       s.symmetric = false;
-      symmetric_part = 0.5 * (matrix + transpose);
+      symmetric_part = 0.5 * (matrix + SparseMatrix(matrix.transpose()));
     }
   }
   const SparseMatrix& to_factor = s.symmetric ? matrix : symmetric_part;
-  s.matrix = matrix;
+  // GMRES and the LU fallback of solve() need the matrix itself; a symmetric one is solved
+  // with the factor alone.
+  if (s.symmetric)
+    s.matrix.resize(0, 0);
+  else
+    s.matrix = matrix;
 
   report.pattern_reused = s.same_pattern(to_factor);
   if (!report.pattern_reused) {
