@@ -1,6 +1,7 @@
 // Benchmark (not a test): inflation of the clamped Lee-Sacks disc to 100 mmHg at three
-// resolutions up to ~20,000 quads. Prints wall time, Newton iterations and the time shares
-// of the energy terms, sparse assembly and the linear solver. Never fails on time.
+// resolutions up to ~20,000 quads. Prints wall and process CPU time, Newton iterations and
+// the time shares (and seconds) of the energy terms, sparse assembly and the linear solver.
+// Never fails on time.
 //   valveplan-bench-inflation [--shape quad|triangle] [--divisions 10,20,41]
 //                             [--damping C] [--increment DT] [--contact on|off]
 #include <omp.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -43,6 +45,7 @@ Scenario inflation_scenario(double damping, double increment, bool contact) {
 void run(int divisions, ElementShape shape, double damping, double increment, bool contact) {
   const Mesh mesh = disc_mesh(10.0, divisions, shape);
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   ModelBuild build = build_model(inflation_scenario(damping, increment, contact), mesh);
   Timings timings;
   build.stepping.timings = &timings;
@@ -60,23 +63,25 @@ void run(int divisions, ElementShape shape, double damping, double increment, bo
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const VectorXd x = build.model->full_state(y, time);
   const double apex = x[3 * mesh.node_sets.at("center").front() + 2];
   std::printf(
-      "%-8s %6d elements %7d DOFs  %s  wall %7.2f s  increments %2d  Newton %3d  "
+      "%-8s %6d elements %7d DOFs  %s  wall %7.2f s (cpu %.2f s)  increments %2d  Newton %3d  "
       "apex %.5f mm\n",
       shape == ElementShape::quad ? "quad" : "triangle", static_cast<int>(mesh.shells.size()),
-      build.model->free_count(), converged ? "converged" : "FAILED   ", wall, increments,
+      build.model->free_count(), converged ? "converged" : "FAILED   ", wall, cpu, increments,
       iterations, apex);
   std::printf("         shares:");
   for (const auto& [name, seconds] : timings.term_seconds)
-    std::printf(" %s %.0f%%", name.c_str(), 100.0 * seconds / wall);
+    std::printf(" %s %.0f%% (%.2f s)", name.c_str(), 100.0 * seconds / wall, seconds);
   std::printf(
-      " | step limit (contact search) %.0f%% | sparse assembly %.0f%% | factorization %.0f%% (%d)"
-      " | solves %.0f%% | %d evaluations\n",
+      " | step limit (contact search) %.0f%% | sparse assembly %.0f%% (%.2f s) | factorization"
+      " %.0f%% (%d, %.2f s) | solves %.0f%% | %d evaluations\n",
       100.0 * timings.step_limit_seconds / wall, 100.0 * timings.sparse_assembly_seconds / wall,
-      100.0 * timings.factorization_seconds / wall, timings.factorizations,
-      100.0 * timings.solve_seconds / wall, timings.evaluations);
+      timings.sparse_assembly_seconds, 100.0 * timings.factorization_seconds / wall,
+      timings.factorizations, timings.factorization_seconds, 100.0 * timings.solve_seconds / wall,
+      timings.evaluations);
 }
 
 std::vector<int> parse_list(const std::string& text) {

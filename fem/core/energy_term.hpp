@@ -3,11 +3,26 @@
 // weights set from load curves outside the terms.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
 
 #include "fem/core/types.hpp"
 
 namespace valveplan::fem {
+
+/// Where a term sends its Hessian values on the assembly fast path (see
+/// EnergyTerm::evaluate_scatter): the k-th triplet that evaluate() would append is added,
+/// times `weight`, to values[slots[k]], or dropped when slots[k] < 0 (an eliminated DOF).
+/// Built by the tangent assembler from the term's triplet sequence; not owned.
+struct HessianScatter {
+  double* values = nullptr;
+  const int* slots = nullptr;
+  double weight = 1.0;
+  void add(std::size_t k, double value) const {
+    const int slot = slots[k];
+    if (slot >= 0) values[slot] += weight * value;
+  }
+};
 
 /// One additive term E(x) of the total potential. x holds all DOFs [mm, rad] of the model
 /// (3 per mesh node first, then any extra DOFs such as rigid bodies).
@@ -29,6 +44,22 @@ class EnergyTerm {
   virtual void update_state(const VectorXd& /*x*/) {}
   /// False for follower loads: then value() is only a merit surrogate (see class comment).
   virtual bool is_conservative() const { return true; }
+
+  /// True when the (row, column) sequence of the triplets evaluate() appends is the same at
+  /// every x (stencils fixed at construction), so that an assembler can map the k-th triplet
+  /// to its place in the compressed tangent once and for all.
+  virtual bool has_fixed_hessian_pattern() const { return false; }
+  /// As evaluate(x, grad, hess), but each Hessian triplet's value goes to `hess` (k counted
+  /// in evaluate()'s order) instead of being appended; no triplet is built. Only meaningful
+  /// when has_fixed_hessian_pattern(). The values sent are unspecified when +inf is returned.
+  /// This default builds the triplets and sends their values; terms override it to skip them.
+  virtual double evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                  const HessianScatter& hess) const {
+    Triplets triplets;
+    const double value = evaluate(x, grad, &triplets);
+    for (std::size_t k = 0; k < triplets.size(); ++k) hess.add(k, triplets[k].value());
+    return value;
+  }
 };
 
 }  // namespace valveplan::fem

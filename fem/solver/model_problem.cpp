@@ -37,49 +37,54 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
     full_gradient = VectorXd::Zero(n);
     term_gradient.resize(n);
   }
+  std::vector<TangentAssembler::Contribution> terms;
+  for (const auto& entry : model_.terms()) {
+    if (!entry.active) continue;
+    const double weight = model_.term_weight(entry, time_);
+    if (weight != 0.0) terms.push_back({entry.term.get(), weight});
+  }
+  for (const EnergyTerm* term : extra_) terms.push_back({term, 1.0});
+
   TangentAssembler local_assembler;
   TangentAssembler& assembler = assembler_ ? *assembler_ : local_assembler;
+  // Fast path: terms send Hessian values straight into *tangent (see TangentAssembler).
+  const bool scatter = tangent && assembler.begin_scatter(terms, model_.free_index(), tangent);
   Triplets* buffer = nullptr;
-  if (tangent) {
-    assembler.begin();
+  if (tangent && !scatter) {
+    assembler.begin(terms);
     buffer = &assembler.triplets();
   }
   double value = 0.0;
-
-  // Adds weight * term; false when the term is inadmissible at x.
-  auto accumulate = [&](const EnergyTerm& term, double weight) {
-    if (weight == 0.0) return true;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const EnergyTerm& term = *terms[k].term;
+    const double weight = terms[k].weight;
     if (residual) term_gradient.setZero();
     const size_t begin = buffer ? buffer->size() : 0;
     const auto start = Clock::now();
-    const double v = term.evaluate(x, residual ? &term_gradient : nullptr, buffer);
+    VectorXd* gradient = residual ? &term_gradient : nullptr;
+    const double v = scatter ? term.evaluate_scatter(x, gradient, assembler.scatter(k))
+                             : term.evaluate(x, gradient, buffer);
     if (timings_)
       timings_->term_seconds[std::string(term.name())] +=
           std::chrono::duration<double>(Clock::now() - start).count();
-    if (!std::isfinite(v)) return false;
+    if (!std::isfinite(v)) return std::numeric_limits<double>::infinity();
     value += weight * v;
     if (residual) full_gradient += weight * term_gradient;
-    if (buffer && weight != 1.0)
-      for (size_t k = begin; k < buffer->size(); ++k) {
-        const Triplet& t = (*buffer)[k];
-        (*buffer)[k] = Triplet(t.row(), t.col(), weight * t.value());
-      }
-    return true;
-  };
-
-  for (const auto& entry : model_.terms()) {
-    if (!entry.active) continue;
-    if (!accumulate(*entry.term, model_.term_weight(entry, time_)))
-      return std::numeric_limits<double>::infinity();
+    if (buffer) {
+      if (weight != 1.0)
+        for (size_t t = begin; t < buffer->size(); ++t) {
+          const Triplet& triplet = (*buffer)[t];
+          (*buffer)[t] = Triplet(triplet.row(), triplet.col(), weight * triplet.value());
+        }
+      assembler.end_term(static_cast<int>(k));
+    }
   }
-  for (const EnergyTerm* term : extra_)
-    if (!accumulate(*term, 1.0)) return std::numeric_limits<double>::infinity();
 
   if (residual) {
     residual->resize(size());
     gather_free(model_, full_gradient, residual);
   }
-  if (tangent) {
+  if (buffer) {
     const auto start = Clock::now();
     assembler.assemble(model_.free_index(), size(), tangent);
     if (timings_)

@@ -26,7 +26,9 @@ NewtonReport solve_newton(const Problem& problem, VectorXd* y, LinearSolver* lin
                           const NewtonOptions& options) {
   NewtonReport report;
   VectorXd residual(problem.size());
-  SparseMatrix tangent;
+  // The trial tangent is swapped with the accepted one, so both keep their storage (the
+  // assembler then refills it in place).
+  SparseMatrix tangent, trial_tangent;
   double merit = problem.evaluate(*y, &residual, &tangent);
   if (!std::isfinite(merit) || !residual.allFinite()) {
     report.status = NewtonStatus::inadmissible_start;
@@ -66,7 +68,6 @@ NewtonReport solve_newton(const Problem& problem, VectorXd* y, LinearSolver* lin
     if (limit < 1.0) alpha = options.step_safety * limit;
     const double slope = residual.dot(direction);
     VectorXd trial_residual(problem.size());
-    SparseMatrix trial_tangent;
     bool accepted = false;
     for (int backtrack = 0; backtrack <= options.max_backtracks; ++backtrack, alpha *= 0.5) {
       const VectorXd trial = *y + alpha * direction;
@@ -88,7 +89,7 @@ NewtonReport solve_newton(const Problem& problem, VectorXd* y, LinearSolver* lin
         merit = trial_merit;
         residual.swap(trial_residual);
         if (with_tangent)
-          tangent = std::move(trial_tangent);
+          tangent.swap(trial_tangent);
         else
           problem.evaluate(*y, nullptr, &tangent);
         residual_norm = trial_norm;

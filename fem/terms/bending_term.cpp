@@ -130,9 +130,11 @@ BendingTerm::Hinge<N> make_hinge(const Mesh& mesh, int a, int local_a, int b, in
   return hinge;
 }
 
-template <int N>
+/// Sums the hinges of one stencil size; `hess` is a Triplets* or a (HessianScatter, first
+/// triplet index) pair, as assemble_stencils takes them.
+template <int N, class... HessianOutput>
 double evaluate_hinges(const std::vector<BendingTerm::Hinge<N>>& hinges, const VectorXd& x,
-                       VectorXd* grad, Triplets* hess) {
+                       VectorXd* grad, const HessianOutput&... hess) {
   const auto nodes_of = [&](int i) { return hinges[i].nodes; };
   const auto kernel = [&](int i, Eigen::Matrix<double, 3 * N, 1>* g,
                           Eigen::Matrix<double, 3 * N, 3 * N>* h) {
@@ -145,8 +147,12 @@ double evaluate_hinges(const std::vector<BendingTerm::Hinge<N>>& hinges, const V
     }
     return value;
   };
-  return assemble_stencils<N>(static_cast<int>(hinges.size()), nodes_of, kernel, grad, hess);
+  return assemble_stencils<N>(static_cast<int>(hinges.size()), nodes_of, kernel, grad, hess...);
 }
+
+/// Hessian triplets appended per hinge of N nodes.
+template <int N>
+constexpr std::size_t hinge_triplets = static_cast<std::size_t>(3 * N) * (3 * N);
 
 template <int N>
 void append_angle_changes(const std::vector<BendingTerm::Hinge<N>>& hinges, const VectorXd& x,
@@ -248,6 +254,19 @@ double BendingTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
   double energy = evaluate_hinges<4>(triangle_pairs_, x, grad, hess);
   energy += evaluate_hinges<5>(mixed_pairs_, x, grad, hess);
   energy += evaluate_hinges<6>(quad_pairs_, x, grad, hess);
+  return energy;
+}
+
+double BendingTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                     const HessianScatter& hess) const {
+  VP_CHECK(x.size() >= 3 * (largest_node_ + 1), "DOF vector too short for the mesh");
+  VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
+  std::size_t first = 0;  // evaluate()'s triplet order: triangle pairs, mixed, quad pairs
+  double energy = evaluate_hinges<4>(triangle_pairs_, x, grad, hess, first);
+  first += triangle_pairs_.size() * hinge_triplets<4>;
+  energy += evaluate_hinges<5>(mixed_pairs_, x, grad, hess, first);
+  first += mixed_pairs_.size() * hinge_triplets<5>;
+  energy += evaluate_hinges<6>(quad_pairs_, x, grad, hess, first);
   return energy;
 }
 

@@ -101,4 +101,17 @@ double InertiaTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
   return 0.5 * scale * difference.dot(dof_masses_.cwiseProduct(difference));
 }
 
+double InertiaTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                     const HessianScatter& hess) const {
+  const Eigen::Index n = dof_masses_.size();
+  VP_CHECK(x.size() >= n, "DOF vector shorter than the mass vector");
+  VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
+  const double scale = 1.0 / (time_step_ * time_step_);
+  const VectorXd difference = x.head(n) - anchor_;
+  if (grad) grad->head(n) += scale * dof_masses_.cwiseProduct(difference);
+  for (Eigen::Index i = 0; i < n; ++i)
+    hess.add(static_cast<std::size_t>(i), scale * dof_masses_[i]);
+  return 0.5 * scale * difference.dot(dof_masses_.cwiseProduct(difference));
+}
+
 }  // namespace valveplan::fem

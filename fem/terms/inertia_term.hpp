@@ -40,6 +40,9 @@ class InertiaTerm final : public EnergyTerm {
 
   std::string_view name() const override { return "inertia"; }
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
+  bool has_fixed_hessian_pattern() const override { return true; }
+  double evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                          const HessianScatter& hess) const override;
 
   /// Sets x~ (size of dof_masses, or longer: extra entries are ignored). Not during evaluate().
   void set_anchor(const VectorXd& anchor);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <utility>
@@ -255,6 +256,47 @@ double MembraneTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess)
     if (grad && local.gradient.size() == x.size()) *grad += local.gradient;
     if (hess) hess->insert(hess->end(), local.hessian.begin(), local.hessian.end());
   }
+  return energy;
+}
+
+double MembraneTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                      const HessianScatter& hess) const {
+  const int element_count = static_cast<int>(elements_.size());
+  if (element_count >= kParallelElementThreshold && omp_get_max_threads() > 1)
+    return EnergyTerm::evaluate_scatter(x, grad, hess);  // threads: through triplets
+  VP_CHECK(x.size() >= minimum_dof_count_, "DOF vector shorter than the membrane's nodes");
+  VP_CHECK(grad == nullptr || grad->size() == x.size(), "gradient not sized like x");
+  // One thread: evaluate()'s sums in its order, Hessian values sent as computed.
+  VectorXd gradient = grad ? VectorXd::Zero(x.size()) : VectorXd();
+  double energy = 0.0;
+  std::size_t first = 0;  // evaluate()'s triplet order: elements in order, (3n)^2 each
+  for (const MembraneElement& element : elements_) {
+    const bool admissible = std::visit(
+        [&](const auto& geometry) {
+          constexpr int node_count = std::decay_t<decltype(geometry)>::node_count;
+          constexpr int size = 3 * node_count;
+          const ElementPositions<node_count> positions =
+              gather_positions<node_count>(x, element.nodes);
+          ElementGradient<node_count> local_gradient;
+          ElementHessian<node_count> local_hessian;
+          const double value =
+              membrane_element_energy<node_count>(positions, geometry, law_, thickness_,
+                                                  grad ? &local_gradient : nullptr, &local_hessian);
+          if (!std::isfinite(value)) return false;
+          energy += value;
+          if (grad)
+            for (int a = 0; a < node_count; ++a)
+              gradient.segment<3>(3 * element.nodes[a]) +=
+                  local_gradient.template segment<3>(3 * a);
+          const double* values = local_hessian.data();  // column-major, as scatter_hessian
+          for (int k = 0; k < size * size; ++k) hess.add(first + k, values[k]);
+          first += static_cast<std::size_t>(size) * size;
+          return true;
+        },
+        element.geometry);
+    if (!admissible) return kInfinity;
+  }
+  if (grad) *grad += gradient;
   return energy;
 }
 

@@ -107,6 +107,10 @@ class MembraneTerm final : public EnergyTerm {
   /// Adds ∂E/∂x into *grad (sized like x) and ∂²E/∂x² triplets into *hess. Returns +inf
   /// without touching *grad / *hess when any Gauss point is inadmissible.
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
+  bool has_fixed_hessian_pattern() const override { return true; }
+  /// As evaluate(), the Hessian values sent to `hess` (single-threaded: without triplets).
+  double evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                          const HessianScatter& hess) const override;
 
   /// Covered elements, in the order of the constructor's shell_indices.
   const std::vector<MembraneElement>& elements() const { return elements_; }

@@ -41,11 +41,12 @@ Eigen::Matrix<double, 3, N> gather(const VectorXd& x, const std::array<int, N>& 
   return positions;
 }
 
-/// Sums -p V and adds -f, -df/dx over one element family.
-template <int N, class Kernel>
+/// Sums -p V and adds -f, -df/dx over one element family; `hess` is a Triplets* or a
+/// (HessianScatter, first triplet index) pair, as assemble_stencils takes them.
+template <int N, class Kernel, class... HessianOutput>
 double assemble_family(const std::vector<std::array<int, N>>& elements, const VectorXd& x,
                        double pressure, const Kernel& element_kernel, VectorXd* grad,
-                       Triplets* hess) {
+                       const HessianOutput&... hess) {
   const auto nodes_of = [&](int i) { return elements[i]; };
   const auto kernel = [&](int i, Eigen::Matrix<double, 3 * N, 1>* g,
                           Eigen::Matrix<double, 3 * N, 3 * N>* h) {
@@ -54,7 +55,7 @@ double assemble_family(const std::vector<std::array<int, N>>& elements, const Ve
     if (h) *h = -*h;
     return -pressure * volume;
   };
-  return assemble_stencils<N>(static_cast<int>(elements.size()), nodes_of, kernel, grad, hess);
+  return assemble_stencils<N>(static_cast<int>(elements.size()), nodes_of, kernel, grad, hess...);
 }
 
 }  // namespace
@@ -135,6 +136,16 @@ double PressureTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess)
   VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
   return assemble_family<3>(triangles_, x, pressure_, triangle_pressure, grad, hess) +
          assemble_family<4>(quads_, x, pressure_, quad_pressure, grad, hess);
+}
+
+double PressureTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                      const HessianScatter& hess) const {
+  VP_CHECK(x.size() >= 3 * (largest_node_ + 1), "DOF vector too short for the surface");
+  VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
+  const std::size_t quads_first = triangles_.size() * 81;  // triangles' 9 x 9 triplets first
+  return assemble_family<3>(triangles_, x, pressure_, triangle_pressure, grad, hess,
+                            std::size_t{0}) +
+         assemble_family<4>(quads_, x, pressure_, quad_pressure, grad, hess, quads_first);
 }
 
 VectorXd PressureTerm::nodal_forces(const VectorXd& x) const {

@@ -52,6 +52,9 @@ class PressureTerm final : public EnergyTerm {
   bool is_conservative() const override { return false; }
   /// Returns -p V(x); adds -f into *grad and -df/dx into *hess (see the file comment).
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
+  bool has_fixed_hessian_pattern() const override { return true; }
+  double evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                          const HessianScatter& hess) const override;
 
   /// Nodal forces f at x [N], same size as x (zero on DOFs off the surface).
   VectorXd nodal_forces(const VectorXd& x) const;

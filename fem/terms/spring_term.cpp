@@ -90,6 +90,24 @@ double spring_energy(const Vec3& position_a, const Vec3& position_b, const Sprin
   return energy;
 }
 
+namespace {
+
+/// Sums the springs; `hess` is a Triplets* or a (HessianScatter, first triplet index) pair,
+/// as assemble_stencils takes them.
+template <class... HessianOutput>
+double sum_springs(const std::vector<Spring>& springs, const VectorXd& x, VectorXd* grad,
+                   const HessianOutput&... hess) {
+  const auto nodes_of = [&](int i) { return springs[i].nodes; };
+  const auto kernel = [&](int i, Eigen::Matrix<double, 6, 1>* g, Eigen::Matrix<double, 6, 6>* h) {
+    const Spring& spring = springs[i];
+    return spring_energy(x.segment<3>(3 * spring.nodes[0]), x.segment<3>(3 * spring.nodes[1]),
+                         spring, g, h);
+  };
+  return assemble_stencils<2>(static_cast<int>(springs.size()), nodes_of, kernel, grad, hess...);
+}
+
+}  // namespace
+
 SpringTerm::SpringTerm(const Mesh& mesh, const std::vector<int>& spring_indices,
                        const SpringParameters& parameters)
     : SpringTerm(mesh, spring_indices,
@@ -127,13 +145,14 @@ SpringTerm::SpringTerm(std::vector<Spring> springs) : springs_(std::move(springs
 double SpringTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const {
   VP_CHECK(x.size() >= 3 * (largest_node_ + 1), "DOF vector too short for the springs");
   VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
-  const auto nodes_of = [&](int i) { return springs_[i].nodes; };
-  const auto kernel = [&](int i, Eigen::Matrix<double, 6, 1>* g, Eigen::Matrix<double, 6, 6>* h) {
-    const Spring& spring = springs_[i];
-    return spring_energy(x.segment<3>(3 * spring.nodes[0]), x.segment<3>(3 * spring.nodes[1]),
-                         spring, g, h);
-  };
-  return assemble_stencils<2>(static_cast<int>(springs_.size()), nodes_of, kernel, grad, hess);
+  return sum_springs(springs_, x, grad, hess);
+}
+
+double SpringTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                                    const HessianScatter& hess) const {
+  VP_CHECK(x.size() >= 3 * (largest_node_ + 1), "DOF vector too short for the springs");
+  VP_CHECK(!grad || grad->size() == x.size(), "gradient size differs from x");
+  return sum_springs(springs_, x, grad, hess, std::size_t{0});
 }
 
 std::vector<double> SpringTerm::lengths(const VectorXd& x) const {

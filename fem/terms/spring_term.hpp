@@ -79,6 +79,9 @@ class SpringTerm final : public EnergyTerm {
 
   std::string_view name() const override { return "springs"; }
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
+  bool has_fixed_hessian_pattern() const override { return true; }
+  double evaluate_scatter(const VectorXd& x, VectorXd* grad,
+                          const HessianScatter& hess) const override;
 
   /// Tension F [N] of every spring at x (same order as springs()).
   std::vector<double> tensions(const VectorXd& x) const;

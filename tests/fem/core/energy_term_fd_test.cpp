@@ -24,6 +24,45 @@ TEST_P(EnergyTermFd, GradientAndHessianMatchFiniteDifferences) {
   }
 }
 
+// The assembly fast path (evaluate_scatter) must send exactly the values of evaluate()'s
+// triplets, in their order, with the same value and gradient; and a term that claims a
+// fixed Hessian pattern must append the same (row, column) sequence at every state.
+TEST_P(EnergyTermFd, ScatterPathSendsTheTripletValues) {
+  const TermCase& c = GetParam();
+  if (!c.term->has_fixed_hessian_pattern()) GTEST_SKIP() << c.name << ": pattern varies with x";
+  fem::Triplets first_pattern;
+  for (size_t s = 0; s < c.states.size(); ++s) {
+    const fem::VectorXd& x = c.states[s];
+    fem::VectorXd gradient = fem::VectorXd::Zero(x.size());
+    fem::Triplets triplets;
+    const double value = c.term->evaluate(x, &gradient, &triplets);
+    if (s == 0) first_pattern = triplets;
+    ASSERT_EQ(triplets.size(), first_pattern.size()) << c.name << " state " << s;
+    for (size_t k = 0; k < triplets.size(); ++k) {
+      ASSERT_EQ(triplets[k].row(), first_pattern[k].row()) << c.name << " triplet " << k;
+      ASSERT_EQ(triplets[k].col(), first_pattern[k].col()) << c.name << " triplet " << k;
+    }
+    // Slot k for triplet k, with one eliminated triplet (slot -1) that must be skipped.
+    std::vector<int> slots(triplets.size());
+    for (size_t k = 0; k < slots.size(); ++k) slots[k] = static_cast<int>(k);
+    if (!slots.empty()) slots[slots.size() / 2] = -1;
+    std::vector<double> values(triplets.size(), 0.0);
+    fem::HessianScatter scatter;
+    scatter.values = values.data();
+    scatter.slots = slots.data();
+    scatter.weight = 2.0;
+    fem::VectorXd scatter_gradient = fem::VectorXd::Zero(x.size());
+    const double scatter_value = c.term->evaluate_scatter(x, &scatter_gradient, scatter);
+    EXPECT_EQ(scatter_value, value) << c.name << " state " << s;
+    EXPECT_LE((scatter_gradient - gradient).norm(), 1e-14 * (1.0 + gradient.norm()))
+        << c.name << " state " << s;
+    for (size_t k = 0; k < triplets.size(); ++k) {
+      const double expected = slots[k] < 0 ? 0.0 : 2.0 * triplets[k].value();
+      ASSERT_EQ(values[k], expected) << c.name << " state " << s << " triplet " << k;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTerms, EnergyTermFd, ::testing::ValuesIn(all_term_cases()),
                          [](const auto& test_param) { return test_param.param.name; });
 
