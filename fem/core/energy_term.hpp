@@ -3,8 +3,12 @@
 // weights set from load curves outside the terms.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "fem/core/types.hpp"
 
@@ -22,6 +26,20 @@ struct HessianScatter {
     const int slot = slots[k];
     if (slot >= 0) values[slot] += weight * value;
   }
+};
+
+/// The Hessian pattern of a term with a fixed pattern, as dense blocks: block b couples the
+/// DOFs dofs[offsets[b]] .. dofs[offsets[b + 1] - 1], and evaluate() appends, block after
+/// block, the m^2 triplets (dofs[r], dofs[c]) of a block of m DOFs, c-major (for c, for r).
+struct HessianBlocks {
+  std::vector<std::size_t> offsets{0};
+  std::vector<int> dofs;
+  template <std::size_t M>
+  void add(const std::array<int, M>& block) {
+    dofs.insert(dofs.end(), block.begin(), block.end());
+    offsets.push_back(dofs.size());
+  }
+  std::size_t count() const { return offsets.size() - 1; }
 };
 
 /// One additive term E(x) of the total potential. x holds all DOFs [mm, rad] of the model
@@ -49,6 +67,11 @@ class EnergyTerm {
   /// every x (stencils fixed at construction), so that an assembler can map the k-th triplet
   /// to its place in the compressed tangent once and for all.
   virtual bool has_fixed_hessian_pattern() const { return false; }
+  /// Appends the blocks of that pattern (see HessianBlocks) to *blocks. Required of every
+  /// term whose has_fixed_hessian_pattern() is true; the default throws std::logic_error.
+  virtual void hessian_blocks(HessianBlocks* /*blocks*/) const {
+    throw std::logic_error(std::string(name()) + ": fixed Hessian pattern without its blocks");
+  }
   /// As evaluate(x, grad, hess), but each Hessian triplet's value goes to `hess` (k counted
   /// in evaluate()'s order) instead of being appended; no triplet is built. Only meaningful
   /// when has_fixed_hessian_pattern(). The values sent are unspecified when +inf is returned.

@@ -51,7 +51,7 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
   const bool scatter = tangent && assembler.begin_scatter(terms, model_.free_index(), tangent);
   Triplets* buffer = nullptr;
   if (tangent && !scatter) {
-    assembler.begin(terms);
+    assembler.begin();
     buffer = &assembler.triplets();
   }
   double value = 0.0;
@@ -70,14 +70,11 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
     if (!std::isfinite(v)) return std::numeric_limits<double>::infinity();
     value += weight * v;
     if (residual) full_gradient += weight * term_gradient;
-    if (buffer) {
-      if (weight != 1.0)
-        for (size_t t = begin; t < buffer->size(); ++t) {
-          const Triplet& triplet = (*buffer)[t];
-          (*buffer)[t] = Triplet(triplet.row(), triplet.col(), weight * triplet.value());
-        }
-      assembler.end_term(static_cast<int>(k));
-    }
+    if (buffer && weight != 1.0)
+      for (size_t t = begin; t < buffer->size(); ++t) {
+        const Triplet& triplet = (*buffer)[t];
+        (*buffer)[t] = Triplet(triplet.row(), triplet.col(), weight * triplet.value());
+      }
   }
 
   if (residual) {

@@ -29,28 +29,13 @@ void take_pattern(const SparseMatrix& pattern, SparseMatrix* matrix) {
 
 }  // namespace
 
-void TangentAssembler::begin(const std::vector<Contribution>& terms) {
-  triplets_.clear();
-  pending_terms_ = terms;
-  pending_begins_.assign(1, 0);
-}
-
-void TangentAssembler::end_term(int index) {
-  VP_CHECK(index + 1 == static_cast<int>(pending_begins_.size()), "end_term out of order");
-  pending_begins_.push_back(triplets_.size());
-}
-
-void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count, bool keep_keys) {
+void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count) {
   // Counting sort of the kept triplets by column, then per column the distinct rows in
   // order: the compressed pattern and every triplet's slot, without sorting triplets.
   const size_t count = triplets_.size();
   VP_CHECK(count <= UINT32_MAX, "too many Hessian triplets for one plan");
-  if (keep_keys) {
-    keys_.resize(count);
-    for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
-  } else {
-    std::vector<std::uint64_t>().swap(keys_);
-  }
+  keys_.resize(count);
+  for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
   slots_.assign(count, -1);
   std::vector<size_t> column_begin(free_count + 1, 0);
   for (const Triplet& t : triplets_) {
@@ -108,54 +93,115 @@ void TangentAssembler::assemble(const std::vector<int>& free_index, int free_cou
         break;
       }
   }
-  // A plan of fixed-pattern terms alone (all of them marked) serves the fast path from now
-  // on: the triplets and their keys are then no longer needed.
-  const bool all_marked = pending_begins_.size() == pending_terms_.size() + 1 &&
-                          pending_begins_.back() == triplets_.size();
-  const bool all_fixed =
-      !pending_terms_.empty() &&
-      std::all_of(pending_terms_.begin(), pending_terms_.end(),
-                  [](const Contribution& c) { return c.term->has_fixed_hessian_pattern(); });
-  const bool fast_path_plan = all_marked && all_fixed;
-  if (!reused_) rebuild(free_index, free_count, !fast_path_plan);
+  if (!reused_) rebuild(free_index, free_count);
   take_pattern(pattern_, matrix);
   double* values = matrix->valuePtr();
   for (size_t k = 0; k < triplets_.size(); ++k)
     if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
+}
 
-  plan_terms_.clear();
-  if (fast_path_plan) {
-    for (const Contribution& c : pending_terms_) plan_terms_.push_back(c.term);
-    plan_begins_ = pending_begins_;
-    plan_free_index_ = free_index;
-    Triplets().swap(triplets_);
-    std::vector<std::uint64_t>().swap(keys_);
+void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms,
+                                          const std::vector<int>& free_index) {
+  // All blocks, term after term; block b's values start at slot index block_first[b].
+  HessianBlocks blocks;
+  plan_begins_.clear();
+  std::vector<size_t> block_first{0};
+  for (const Contribution& c : terms) {
+    const size_t first_block = blocks.count();
+    c.term->hessian_blocks(&blocks);
+    plan_begins_.push_back(block_first.back());
+    for (size_t b = first_block; b < blocks.count(); ++b) {
+      const size_t m = blocks.offsets[b + 1] - blocks.offsets[b];
+      block_first.push_back(block_first.back() + m * m);
+    }
   }
-  pending_terms_.clear();
-  pending_begins_.clear();
+  const int free_count =
+      1 + (free_index.empty() ? -1 : *std::max_element(free_index.begin(), free_index.end()));
+  const auto free_of = [&](int dof) {
+    VP_CHECK(dof >= 0 && dof < static_cast<int>(free_index.size()), "block DOF out of range");
+    return free_index[dof];
+  };
+  // Which (block, local column) pairs touch each free column.
+  struct Incidence {
+    int block;
+    int column;
+  };
+  std::vector<size_t> incidence_begin(free_count + 1, 0);
+  for (const int dof : blocks.dofs)
+    if (free_of(dof) >= 0) ++incidence_begin[free_of(dof) + 1];
+  for (int j = 0; j < free_count; ++j) incidence_begin[j + 1] += incidence_begin[j];
+  std::vector<Incidence> incidence(incidence_begin.back());
+  {
+    std::vector<size_t> fill(incidence_begin.begin(), incidence_begin.end() - 1);
+    for (size_t b = 0; b < blocks.count(); ++b)
+      for (size_t p = blocks.offsets[b]; p < blocks.offsets[b + 1]; ++p)
+        if (const int j = free_of(blocks.dofs[p]); j >= 0)
+          incidence[fill[j]++] = {static_cast<int>(b), static_cast<int>(p - blocks.offsets[b])};
+  }
+  // Column by column: the distinct free rows of the touching blocks, in order, then the
+  // slot of every value of those blocks in this column.
+  plan_slots_.assign(block_first.back(), -1);
+  std::vector<int> outer(free_count + 1, 0), inner;
+  std::vector<int> last_column(free_count, -1), position(free_count, 0), rows;
+  for (int j = 0; j < free_count; ++j) {
+    rows.clear();
+    for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
+      const int b = incidence[q].block;
+      for (size_t p = blocks.offsets[b]; p < blocks.offsets[b + 1]; ++p)
+        if (const int i = free_of(blocks.dofs[p]); i >= 0 && last_column[i] != j) {
+          last_column[i] = j;
+          rows.push_back(i);
+        }
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const int i : rows) {
+      position[i] = static_cast<int>(inner.size());
+      inner.push_back(i);
+    }
+    outer[j + 1] = static_cast<int>(inner.size());
+    for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
+      const int b = incidence[q].block;
+      const size_t begin = blocks.offsets[b], m = blocks.offsets[b + 1] - begin;
+      int* slot = plan_slots_.data() + block_first[b] + incidence[q].column * m;
+      for (size_t r = 0; r < m; ++r)
+        if (const int i = free_of(blocks.dofs[begin + r]); i >= 0) slot[r] = position[i];
+    }
+  }
+  plan_pattern_.resize(free_count, free_count);
+  plan_pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), plan_pattern_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), plan_pattern_.innerIndexPtr());
+  std::fill(plan_pattern_.valuePtr(), plan_pattern_.valuePtr() + inner.size(), 0.0);
+  plan_terms_.clear();
+  for (const Contribution& c : terms) plan_terms_.push_back(c.term);
+  plan_free_index_ = free_index;
 }
 
 bool TangentAssembler::begin_scatter(const std::vector<Contribution>& terms,
                                      const std::vector<int>& free_index, SparseMatrix* matrix) {
   reused_ = false;
-  if (plan_terms_.empty() || terms.size() != plan_terms_.size()) return false;
-  for (size_t k = 0; k < terms.size(); ++k)
-    if (terms[k].term != plan_terms_[k]) return false;
-  if (free_index != plan_free_index_) return false;
-  take_pattern(pattern_, matrix);
-  scatter_values_ = matrix->valuePtr();
   scatter_weights_.clear();
+  if (terms.empty() || !std::all_of(terms.begin(), terms.end(), [](const Contribution& c) {
+        return c.term->has_fixed_hessian_pattern();
+      }))
+    return false;
+  bool same_plan = terms.size() == plan_terms_.size() && free_index == plan_free_index_;
+  for (size_t k = 0; same_plan && k < terms.size(); ++k)
+    same_plan = terms[k].term == plan_terms_[k];
+  if (!same_plan) build_scatter_plan(terms, free_index);
+  take_pattern(plan_pattern_, matrix);
+  scatter_values_ = matrix->valuePtr();
   for (const Contribution& c : terms) scatter_weights_.push_back(c.weight);
-  reused_ = true;
+  reused_ = same_plan;
   return true;
 }
 
 HessianScatter TangentAssembler::scatter(int index) const {
-  VP_CHECK(reused_ && index >= 0 && index < static_cast<int>(scatter_weights_.size()),
+  VP_CHECK(index >= 0 && index < static_cast<int>(scatter_weights_.size()),
            "scatter() without a matching begin_scatter()");
   HessianScatter destination;
   destination.values = scatter_values_;
-  destination.slots = slots_.data() + plan_begins_[index];
+  destination.slots = plan_slots_.data() + plan_begins_[index];
   destination.weight = scatter_weights_[index];
   return destination;
 }

@@ -6,11 +6,12 @@
 // The assembler also owns the triplet buffer, so its capacity survives between calls.
 //
 // Fast path. When every contributing term has a fixed Hessian pattern
-// (EnergyTerm::has_fixed_hessian_pattern) and the plan was built from exactly these terms,
-// in this order, over the same free DOFs, the terms skip triplets altogether: each sends
-// its values through a HessianScatter straight into the tangent's value array, using the
-// slot of every triplet found when the plan was built. The sums are the same, in the same
-// order, as through triplets.
+// (EnergyTerm::has_fixed_hessian_pattern), the terms skip triplets altogether: the plan
+// (compressed pattern and the slot of every value) is built once from the terms' dense
+// blocks (EnergyTerm::hessian_blocks) and kept while the same terms, in the same order,
+// contribute over the same free DOFs; each term then sends its values through a
+// HessianScatter straight into the tangent's value array. The sums are the same, in the
+// same order, as through triplets.
 //
 // One assembler per solve thread and per model; it is a workspace, not shared. The plan
 // refers to the terms by address, so the terms must outlive the assembler's use with them.
@@ -35,44 +36,42 @@ class TangentAssembler {
   // Triplet path.
   /// The buffer terms append their triplets (full DOF indices) to; cleared by begin().
   Triplets& triplets() { return triplets_; }
-  /// Starts a triplet-path evaluation by `terms` (in the order they will append).
-  void begin(const std::vector<Contribution>& terms);
-  /// Marks the end of term `index`'s triplets (call after each term appended its own).
-  void end_term(int index);
+  void begin() { triplets_.clear(); }
   /// Builds *matrix (free_count x free_count) from triplets(): rows/columns with
   /// free_index[dof] < 0 are dropped, duplicates summed.
   void assemble(const std::vector<int>& free_index, int free_count, SparseMatrix* matrix);
 
   // Fast path.
-  /// True when the plan covers exactly `terms` (same terms and order, all with fixed Hessian
-  /// patterns) over `free_index`. Then *matrix gets the plan's pattern with zero values and
-  /// scatter(k) is where term k sends its values, until the next begin...().
+  /// False unless every term of `terms` has a fixed Hessian pattern. Otherwise (building the
+  /// plan first when `terms` or `free_index` differ from the plan's) *matrix gets the plan's
+  /// pattern with zero values, and scatter(k) is where term k sends its values, until the
+  /// next begin...() call.
   bool begin_scatter(const std::vector<Contribution>& terms, const std::vector<int>& free_index,
                      SparseMatrix* matrix);
   /// The destination of term `index`'s Hessian values (after begin_scatter returned true).
   HessianScatter scatter(int index) const;
 
-  /// True when the last assemble() reused the cached plan, or the fast path was taken.
+  /// True when the last assemble() reused the cached plan, or the fast path reused its plan.
   bool reused() const { return reused_; }
 
  private:
-  /// New pattern and slots from triplets(); keys too when `keep_keys` (for the reuse test).
-  void rebuild(const std::vector<int>& free_index, int free_count, bool keep_keys);
+  void rebuild(const std::vector<int>& free_index, int free_count);
+  void build_scatter_plan(const std::vector<Contribution>& terms,
+                          const std::vector<int>& free_index);
   Triplets triplets_;
   std::vector<std::uint64_t> keys_;  // (row << 32 | column) of each triplet of the plan
   std::vector<int> slots_;           // index into the matrix values, -1 if dropped
   SparseMatrix pattern_;
   int free_count_ = -1;
   bool reused_ = false;
-  // Terms of the current triplet-path evaluation and where each one's triplets begin.
-  std::vector<Contribution> pending_terms_;
-  std::vector<size_t> pending_begins_;
-  // Terms of the plan (empty unless all have fixed patterns), where each one's slots begin,
-  // and the free DOF numbering the plan was built for.
+  // Fast-path plan: its terms, the free DOF numbering, the pattern, the slot of each value
+  // (term after term, in their triplet order), where each term's slots begin; and the
+  // destination and weights of the current evaluation.
   std::vector<const EnergyTerm*> plan_terms_;
-  std::vector<size_t> plan_begins_;
   std::vector<int> plan_free_index_;
-  // The fast path's destination and weights.
+  SparseMatrix plan_pattern_;
+  std::vector<int> plan_slots_;
+  std::vector<size_t> plan_begins_;
   double* scatter_values_ = nullptr;
   std::vector<double> scatter_weights_;
 };

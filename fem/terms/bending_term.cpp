@@ -270,6 +270,12 @@ double BendingTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
   return energy;
 }
 
+void BendingTerm::hessian_blocks(HessianBlocks* blocks) const {
+  for (const auto& hinge : triangle_pairs_) blocks->add(node_dofs<4>(hinge.nodes));
+  for (const auto& hinge : mixed_pairs_) blocks->add(node_dofs<5>(hinge.nodes));
+  for (const auto& hinge : quad_pairs_) blocks->add(node_dofs<6>(hinge.nodes));
+}
+
 int BendingTerm::hinge_count() const {
   return static_cast<int>(triangle_pairs_.size() + mixed_pairs_.size() + quad_pairs_.size());
 }

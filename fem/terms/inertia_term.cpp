@@ -101,6 +101,11 @@ double InertiaTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
   return 0.5 * scale * difference.dot(dof_masses_.cwiseProduct(difference));
 }
 
+void InertiaTerm::hessian_blocks(HessianBlocks* blocks) const {
+  for (Eigen::Index i = 0; i < dof_masses_.size(); ++i)
+    blocks->add(std::array<int, 1>{static_cast<int>(i)});
+}
+
 double InertiaTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
                                      const HessianScatter& hess) const {
   const Eigen::Index n = dof_masses_.size();

@@ -41,6 +41,7 @@ class InertiaTerm final : public EnergyTerm {
   std::string_view name() const override { return "inertia"; }
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
   bool has_fixed_hessian_pattern() const override { return true; }
+  void hessian_blocks(HessianBlocks* blocks) const override;
   double evaluate_scatter(const VectorXd& x, VectorXd* grad,
                           const HessianScatter& hess) const override;
 

@@ -259,6 +259,16 @@ double MembraneTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess)
   return energy;
 }
 
+void MembraneTerm::hessian_blocks(HessianBlocks* blocks) const {
+  for (const MembraneElement& element : elements_) {
+    if (std::holds_alternative<QuadGeometry>(element.geometry)) {
+      blocks->add(node_dofs<4>(element.nodes));
+    } else {
+      blocks->add(node_dofs<3>({element.nodes[0], element.nodes[1], element.nodes[2]}));
+    }
+  }
+}
+
 double MembraneTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
                                       const HessianScatter& hess) const {
   const int element_count = static_cast<int>(elements_.size());

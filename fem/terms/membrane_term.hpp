@@ -108,6 +108,7 @@ class MembraneTerm final : public EnergyTerm {
   /// without touching *grad / *hess when any Gauss point is inadmissible.
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
   bool has_fixed_hessian_pattern() const override { return true; }
+  void hessian_blocks(HessianBlocks* blocks) const override;
   /// As evaluate(), the Hessian values sent to `hess` (single-threaded: without triplets).
   double evaluate_scatter(const VectorXd& x, VectorXd* grad,
                           const HessianScatter& hess) const override;

@@ -148,6 +148,11 @@ double PressureTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
          assemble_family<4>(quads_, x, pressure_, quad_pressure, grad, hess, quads_first);
 }
 
+void PressureTerm::hessian_blocks(HessianBlocks* blocks) const {
+  for (const auto& t : triangles_) blocks->add(node_dofs<3>(t));
+  for (const auto& q : quads_) blocks->add(node_dofs<4>(q));
+}
+
 VectorXd PressureTerm::nodal_forces(const VectorXd& x) const {
   VectorXd residual = VectorXd::Zero(x.size());
   evaluate(x, &residual, nullptr);

@@ -53,6 +53,7 @@ class PressureTerm final : public EnergyTerm {
   /// Returns -p V(x); adds -f into *grad and -df/dx into *hess (see the file comment).
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
   bool has_fixed_hessian_pattern() const override { return true; }
+  void hessian_blocks(HessianBlocks* blocks) const override;
   double evaluate_scatter(const VectorXd& x, VectorXd* grad,
                           const HessianScatter& hess) const override;
 

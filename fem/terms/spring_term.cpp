@@ -155,6 +155,10 @@ double SpringTerm::evaluate_scatter(const VectorXd& x, VectorXd* grad,
   return sum_springs(springs_, x, grad, hess, std::size_t{0});
 }
 
+void SpringTerm::hessian_blocks(HessianBlocks* blocks) const {
+  for (const Spring& spring : springs_) blocks->add(node_dofs<2>(spring.nodes));
+}
+
 std::vector<double> SpringTerm::lengths(const VectorXd& x) const {
   VP_CHECK(x.size() >= 3 * (largest_node_ + 1), "DOF vector too short for the springs");
   std::vector<double> out;

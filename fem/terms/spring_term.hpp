@@ -80,6 +80,7 @@ class SpringTerm final : public EnergyTerm {
   std::string_view name() const override { return "springs"; }
   double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override;
   bool has_fixed_hessian_pattern() const override { return true; }
+  void hessian_blocks(HessianBlocks* blocks) const override;
   double evaluate_scatter(const VectorXd& x, VectorXd* grad,
                           const HessianScatter& hess) const override;
 

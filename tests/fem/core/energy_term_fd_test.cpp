@@ -26,7 +26,8 @@ TEST_P(EnergyTermFd, GradientAndHessianMatchFiniteDifferences) {
 
 // The assembly fast path (evaluate_scatter) must send exactly the values of evaluate()'s
 // triplets, in their order, with the same value and gradient; and a term that claims a
-// fixed Hessian pattern must append the same (row, column) sequence at every state.
+// fixed Hessian pattern must append the same (row, column) sequence at every state, the
+// one its hessian_blocks() describe.
 TEST_P(EnergyTermFd, ScatterPathSendsTheTripletValues) {
   const TermCase& c = GetParam();
   if (!c.term->has_fixed_hessian_pattern()) GTEST_SKIP() << c.name << ": pattern varies with x";
@@ -36,7 +37,23 @@ TEST_P(EnergyTermFd, ScatterPathSendsTheTripletValues) {
     fem::VectorXd gradient = fem::VectorXd::Zero(x.size());
     fem::Triplets triplets;
     const double value = c.term->evaluate(x, &gradient, &triplets);
-    if (s == 0) first_pattern = triplets;
+    if (s == 0) {
+      first_pattern = triplets;
+      // The blocks describe exactly this sequence.
+      fem::HessianBlocks blocks;
+      c.term->hessian_blocks(&blocks);
+      size_t k = 0;
+      for (size_t b = 0; b < blocks.count(); ++b) {
+        const size_t begin = blocks.offsets[b], m = blocks.offsets[b + 1] - begin;
+        for (size_t col = 0; col < m; ++col)
+          for (size_t row = 0; row < m; ++row, ++k) {
+            ASSERT_LT(k, triplets.size()) << c.name << ": blocks describe too many triplets";
+            ASSERT_EQ(triplets[k].row(), blocks.dofs[begin + row]) << c.name << " triplet " << k;
+            ASSERT_EQ(triplets[k].col(), blocks.dofs[begin + col]) << c.name << " triplet " << k;
+          }
+      }
+      ASSERT_EQ(k, triplets.size()) << c.name << ": blocks describe too few triplets";
+    }
     ASSERT_EQ(triplets.size(), first_pattern.size()) << c.name << " state " << s;
     for (size_t k = 0; k < triplets.size(); ++k) {
       ASSERT_EQ(triplets[k].row(), first_pattern[k].row()) << c.name << " triplet " << k;

@@ -1,8 +1,8 @@
 // The tangent assembler's fast path (terms sending Hessian values straight into the
-// compressed tangent) against the triplet path, on the clamped inflation disc with
-// membrane, bending and follower pressure: the same matrix to the last bit, with one and
-// with two OpenMP threads (the terms' buffered parallel branch), and a fall-back to the
-// triplet path when the contributing terms change.
+// compressed tangent, plan built from their blocks) against the triplet path, on the
+// clamped inflation disc with membrane, bending and follower pressure: the same matrix to
+// the last bit, with one and with two OpenMP threads (the terms' buffered parallel
+// branch), and a new plan when the contributing terms change.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -61,7 +61,7 @@ TEST_P(TangentAssemblerTest, FastPathGivesTheTripletPathsTangent) {
     VectorXd expected_residual, residual;
     const double expected_value = reference_problem.evaluate(y, &expected_residual, &expected);
     const double value = problem.evaluate(y, &residual, &tangent);
-    // The first call builds the plan through triplets; every later one is the fast path.
+    // The first call builds the plan from the terms' blocks; later ones reuse it.
     EXPECT_EQ(assembler.reused(), seed != 1u);
     EXPECT_EQ(value, expected_value);
     EXPECT_EQ((residual - expected_residual).norm(), 0.0);
@@ -73,7 +73,7 @@ TEST_P(TangentAssemblerTest, FastPathGivesTheTripletPathsTangent) {
   }
 }
 
-TEST_P(TangentAssemblerTest, ChangedTermsFallBackToTriplets) {
+TEST_P(TangentAssemblerTest, ChangedTermsGetANewPlan) {
   const Mesh mesh = disc_mesh(10.0, 6, ElementShape::quad);
   ModelBuild build = build_model(test::inflation_scenario(), mesh);
   Model& model = *build.model;
