@@ -202,7 +202,10 @@ double hinge_bending_energy(const StencilPositions<N>& positions, const HingeSte
       weighted += twist_change * twist.hessian;
       weighted_gradient += twist_change * twist.gradient;
     }
-    Eigen::Matrix<double, size, size> second = j.transpose() * (weighted * j);
+    // Coefficient-based products: at these fixed sizes Eigen's blocked GEMM (packing) costs
+    // more than the arithmetic.
+    const Eigen::Matrix<double, 9, size> weighted_j = weighted.lazyProduct(j);
+    Eigen::Matrix<double, size, size> second = j.transpose().lazyProduct(weighted_j);
     add_normal_curvature<N>(stencil.normal_a, weighted_gradient.head<3>(), &second);
     add_normal_curvature<N>(stencil.normal_b, weighted_gradient.segment<3>(3), &second);
     second += bending_gradient * bending_gradient.transpose();

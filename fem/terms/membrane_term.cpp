@@ -157,8 +157,10 @@ double membrane_element_energy(const ElementPositions<NodeCount>& positions,
     }
     if (gradient) *gradient += scale * strain_derivative.transpose() * response.gradient;
     if (hessian) {
-      hessian->noalias() +=
-          scale * strain_derivative.transpose() * response.hessian * strain_derivative;
+      // Coefficient-based product: at this fixed size blocked GEMM costs more than it saves.
+      const Eigen::Matrix<double, 3, 3 * NodeCount> weighted_derivative =
+          scale * response.hessian * strain_derivative;
+      hessian->noalias() += strain_derivative.transpose().lazyProduct(weighted_derivative);
       const Eigen::Matrix<double, NodeCount, NodeCount> geometric =
           point.shape_gradients * second_piola_kirchhoff_stress(response) *
           point.shape_gradients.transpose();
