@@ -16,15 +16,20 @@ std::uint64_t key_of(const Triplet& t) {
 // Gives *matrix the structure of `pattern` (reusing its storage when it already has it) and
 // zero values.
 void take_pattern(const SparseMatrix& pattern, SparseMatrix* matrix) {
-  const bool same =
-      matrix->isCompressed() && matrix->rows() == pattern.rows() &&
-      matrix->cols() == pattern.cols() && matrix->nonZeros() == pattern.nonZeros() &&
-      std::equal(pattern.outerIndexPtr(), pattern.outerIndexPtr() + pattern.outerSize() + 1,
-                 matrix->outerIndexPtr()) &&
-      std::equal(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros(),
-                 matrix->innerIndexPtr());
-  if (!same) *matrix = pattern;
-  std::fill(matrix->valuePtr(), matrix->valuePtr() + matrix->nonZeros(), 0.0);
+  const Eigen::Index n = pattern.outerSize(), nonzeros = pattern.nonZeros();
+  const bool same = matrix->isCompressed() && matrix->rows() == pattern.rows() &&
+                    matrix->cols() == pattern.cols() && matrix->nonZeros() == nonzeros &&
+                    std::equal(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n + 1,
+                               matrix->outerIndexPtr()) &&
+                    std::equal(pattern.innerIndexPtr(), pattern.innerIndexPtr() + nonzeros,
+                               matrix->innerIndexPtr());
+  if (!same) {  // the structure only: the values are zeroed below
+    matrix->resize(pattern.rows(), pattern.cols());
+    matrix->resizeNonZeros(nonzeros);
+    std::copy(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n + 1, matrix->outerIndexPtr());
+    std::copy(pattern.innerIndexPtr(), pattern.innerIndexPtr() + nonzeros, matrix->innerIndexPtr());
+  }
+  std::fill(matrix->valuePtr(), matrix->valuePtr() + nonzeros, 0.0);
 }
 
 }  // namespace
@@ -51,7 +56,7 @@ void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_coun
     if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
   }
   std::vector<int> outer(free_count + 1, 0), inner;
-  inner.reserve(column_begin.back() / 4);
+  inner.reserve(column_begin.back());            // an upper bound; pages never written cost nothing
   std::vector<int> last_column(free_count, -1);  // column in which row i was last seen
   std::vector<int> position(free_count, 0);      // slot of row i in the current column
   std::vector<int> rows;
@@ -117,10 +122,9 @@ void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms
   }
   const int free_count =
       1 + (free_index.empty() ? -1 : *std::max_element(free_index.begin(), free_index.end()));
-  const auto free_of = [&](int dof) {
+  for (const int dof : blocks.dofs)
     VP_CHECK(dof >= 0 && dof < static_cast<int>(free_index.size()), "block DOF out of range");
-    return free_index[dof];
-  };
+  const auto free_of = [&](int dof) { return free_index[dof]; };
   // Which (block, local column) pairs touch each free column.
   struct Incidence {
     int block;
@@ -142,6 +146,7 @@ void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms
   // slot of every value of those blocks in this column.
   plan_slots_.assign(block_first.back(), -1);
   std::vector<int> outer(free_count + 1, 0), inner;
+  inner.reserve(block_first.back());  // an upper bound; pages never written cost nothing
   std::vector<int> last_column(free_count, -1), position(free_count, 0), rows;
   for (int j = 0; j < free_count; ++j) {
     rows.clear();
