@@ -22,7 +22,7 @@ void Model::add_term(std::shared_ptr<EnergyTerm> term, double weight, int curve,
   terms_.push_back({std::move(term), weight, curve, std::move(group), true});
 }
 
-void Model::constrain(int dof, double displacement, int curve) {
+void Model::add_constraint(int dof, double displacement, int curve) {
   VP_CHECK(dof >= 0 && dof < dof_count(), "constrained DOF out of range");
   VP_CHECK(curve < static_cast<int>(curves_.size()), "unknown curve index");
   if (constraint_of_dof_[dof] >= 0) {
@@ -31,6 +31,15 @@ void Model::constrain(int dof, double displacement, int curve) {
     constraint_of_dof_[dof] = static_cast<int>(constraints_.size());
     constraints_.push_back({dof, displacement, curve});
   }
+}
+
+void Model::constrain(int dof, double displacement, int curve) {
+  add_constraint(dof, displacement, curve);
+  rebuild_index();
+}
+
+void Model::constrain(const std::vector<DofConstraint>& constraints) {
+  for (const DofConstraint& c : constraints) add_constraint(c.dof, c.displacement, c.curve);
   rebuild_index();
 }
 

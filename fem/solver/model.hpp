@@ -26,6 +26,14 @@ class Model {
   /// Constrains DOF `dof` to reference + displacement * curve(t) (curve < 0: fixed at the
   /// reference + displacement). A DOF constrained twice keeps the last constraint.
   void constrain(int dof, double displacement, int curve);
+  /// One DOF constraint, as constrain() takes it.
+  struct DofConstraint {
+    int dof = 0;
+    double displacement = 0.0;
+    int curve = -1;
+  };
+  /// constrain() for each entry in order, renumbering the free DOFs once.
+  void constrain(const std::vector<DofConstraint>& constraints);
   /// Switches every term of `group` on or off.
   void set_group_active(const std::string& group, bool active);
 
@@ -55,6 +63,7 @@ class Model {
   void update_state(const VectorXd& x);
 
  private:
+  void add_constraint(int dof, double displacement, int curve);
   void rebuild_index();
   struct Constraint {
     int dof;

@@ -106,12 +106,14 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
     model.add_term(contact, 1.0, -1, contact_group);
   }
 
+  std::vector<Model::DofConstraint> constraints;
   for (const auto& b : scenario.boundaries) {
     const int curve = curve_index(b.curve);
     for (int node : mesh.node_sets.at(b.node_set))
       for (int d = 0; d < 3; ++d)
-        if (b.components[d]) model.constrain(3 * node + d, b.displacement[d], curve);
+        if (b.components[d]) constraints.push_back({3 * node + d, b.displacement[d], curve});
   }
+  model.constrain(constraints);
 
   std::vector<StepSpec> steps = scenario.steps;
   if (steps.empty()) steps.emplace_back();
