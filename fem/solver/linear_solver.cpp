@@ -20,30 +20,23 @@ namespace {
 // CHOLMOD 3 (SuiteSparse 5) clears and fills supernodes in OpenMP loops with a fixed team of
 // 4 threads (CHOLMOD_OMP_NUM_THREADS), whatever OMP_NUM_THREADS says; on a 2-core machine
 // that is one team start-up per large supernode and busy-waiting threads competing with the
-// factorization itself. For the scope of a factorization:
-//  - one thread wanted (the program's default): max-active-levels 0, so every team has one
-//    thread, decided without a system call (~14,000 regions per factorization at 60k DOFs);
-//  - more: dynamic adjustment on, with which libgomp caps every team at nthreads-var (and at
-//    the idle cores), so the program's thread setting holds inside CHOLMOD too.
-// Both are data-environment ICVs (OpenMP 5): this changes the calling thread only.
+// factorization itself. When one thread is wanted (the program's default), this scope sets
+// max-active-levels to 0 for the factorization, so every team has one thread, decided
+// without a system call (~14,000 regions per factorization at 60k DOFs). It is a
+// data-environment ICV (OpenMP 5): the calling thread only, restored on exit. With more
+// threads nothing changes: dynamic adjustment is no way to cap CHOLMOD's teams, because
+// OpenBLAS's threaded kernels, sized by nthreads-var, then spin waiting for team members
+// that libgomp did not start.
 class ThreadSettingScope {
  public:
-  ThreadSettingScope()
-      : dynamic_(omp_get_dynamic()), max_active_levels_(omp_get_max_active_levels()) {
-    if (omp_get_max_threads() == 1)
-      omp_set_max_active_levels(0);
-    else
-      omp_set_dynamic(1);
+  ThreadSettingScope() : max_active_levels_(omp_get_max_active_levels()) {
+    if (omp_get_max_threads() == 1) omp_set_max_active_levels(0);
   }
-  ~ThreadSettingScope() {
-    omp_set_dynamic(dynamic_);
-    omp_set_max_active_levels(max_active_levels_);
-  }
+  ~ThreadSettingScope() { omp_set_max_active_levels(max_active_levels_); }
   ThreadSettingScope(const ThreadSettingScope&) = delete;
   ThreadSettingScope& operator=(const ThreadSettingScope&) = delete;
 
  private:
-  int dynamic_;
   int max_active_levels_;
 };
 
