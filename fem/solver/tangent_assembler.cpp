@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "fem/core/check.hpp"
+
 namespace valveplan::fem {
 namespace {
 
@@ -11,32 +13,78 @@ std::uint64_t key_of(const Triplet& t) {
          static_cast<std::uint32_t>(t.col());
 }
 
+// Gives *matrix the structure of `pattern` (reusing its storage when it already has it) and
+// zero values.
+void take_pattern(const SparseMatrix& pattern, SparseMatrix* matrix) {
+  const Eigen::Index n = pattern.outerSize(), nonzeros = pattern.nonZeros();
+  const bool same = matrix->isCompressed() && matrix->rows() == pattern.rows() &&
+                    matrix->cols() == pattern.cols() && matrix->nonZeros() == nonzeros &&
+                    std::equal(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n + 1,
+                               matrix->outerIndexPtr()) &&
+                    std::equal(pattern.innerIndexPtr(), pattern.innerIndexPtr() + nonzeros,
+                               matrix->innerIndexPtr());
+  if (!same) {  // the structure only: the values are zeroed below
+    matrix->resize(pattern.rows(), pattern.cols());
+    matrix->resizeNonZeros(nonzeros);
+    std::copy(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n + 1, matrix->outerIndexPtr());
+    std::copy(pattern.innerIndexPtr(), pattern.innerIndexPtr() + nonzeros, matrix->innerIndexPtr());
+  }
+  std::fill(matrix->valuePtr(), matrix->valuePtr() + nonzeros, 0.0);
+}
+
 }  // namespace
 
 void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count) {
+  // Counting sort of the kept triplets by column, then per column the distinct rows in
+  // order: the compressed pattern and every triplet's slot, without sorting triplets.
   const size_t count = triplets_.size();
+  VP_CHECK(count <= UINT32_MAX, "too many Hessian triplets for one plan");
   keys_.resize(count);
+  for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
   slots_.assign(count, -1);
-  Triplets pattern_triplets;
-  pattern_triplets.reserve(count);
+  std::vector<size_t> column_begin(free_count + 1, 0);
+  for (const Triplet& t : triplets_) {
+    const int i = free_index[t.row()], j = free_index[t.col()];
+    if (i >= 0 && j >= 0) ++column_begin[j + 1];
+  }
+  for (int j = 0; j < free_count; ++j) column_begin[j + 1] += column_begin[j];
+  std::vector<size_t> fill(column_begin.begin(), column_begin.end() - 1);
+  std::vector<std::uint32_t> by_column(column_begin.back());  // triplet indices
   for (size_t k = 0; k < count; ++k) {
     const Triplet& t = triplets_[k];
-    keys_[k] = key_of(t);
     const int i = free_index[t.row()], j = free_index[t.col()];
-    if (i >= 0 && j >= 0) pattern_triplets.emplace_back(i, j, 0.0);
+    if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
+  }
+  std::vector<int> outer(free_count + 1, 0), inner;
+  inner.reserve(column_begin.back());            // an upper bound; pages never written cost nothing
+  std::vector<int> last_column(free_count, -1);  // column in which row i was last seen
+  std::vector<int> position(free_count, 0);      // slot of row i in the current column
+  std::vector<int> rows;
+  for (int j = 0; j < free_count; ++j) {
+    rows.clear();
+    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
+      const int i = free_index[triplets_[by_column[p]].row()];
+      if (last_column[i] != j) {
+        last_column[i] = j;
+        rows.push_back(i);
+      }
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const int i : rows) {
+      position[i] = static_cast<int>(inner.size());
+      inner.push_back(i);
+    }
+    outer[j + 1] = static_cast<int>(inner.size());
+    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
+      const size_t k = by_column[p];
+      slots_[k] = position[free_index[triplets_[k].row()]];
+    }
   }
   pattern_.resize(free_count, free_count);
-  pattern_.setFromTriplets(pattern_triplets.begin(), pattern_triplets.end());
-  pattern_.makeCompressed();
-  const int* outer = pattern_.outerIndexPtr();
-  const int* inner = pattern_.innerIndexPtr();
-  for (size_t k = 0; k < count; ++k) {
-    const Triplet& t = triplets_[k];
-    const int i = free_index[t.row()], j = free_index[t.col()];
-    if (i < 0 || j < 0) continue;
-    const int* position = std::lower_bound(inner + outer[j], inner + outer[j + 1], i);
-    slots_[k] = static_cast<int>(position - inner);
-  }
+  pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), pattern_.innerIndexPtr());
+  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + inner.size(), 0.0);
   free_count_ = free_count;
 }
 
@@ -51,11 +99,116 @@ void TangentAssembler::assemble(const std::vector<int>& free_index, int free_cou
       }
   }
   if (!reused_) rebuild(free_index, free_count);
-  double* values = pattern_.valuePtr();
-  std::fill(values, values + pattern_.nonZeros(), 0.0);
+  take_pattern(pattern_, matrix);
+  double* values = matrix->valuePtr();
   for (size_t k = 0; k < triplets_.size(); ++k)
     if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
-  *matrix = pattern_;
+}
+
+void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms,
+                                          const std::vector<int>& free_index) {
+  // All blocks, term after term; block b's values start at slot index block_first[b].
+  HessianBlocks blocks;
+  plan_begins_.clear();
+  std::vector<size_t> block_first{0};
+  for (const Contribution& c : terms) {
+    const size_t first_block = blocks.count();
+    c.term->hessian_blocks(&blocks);
+    plan_begins_.push_back(block_first.back());
+    for (size_t b = first_block; b < blocks.count(); ++b) {
+      const size_t m = blocks.offsets[b + 1] - blocks.offsets[b];
+      block_first.push_back(block_first.back() + m * m);
+    }
+  }
+  const int free_count =
+      1 + (free_index.empty() ? -1 : *std::max_element(free_index.begin(), free_index.end()));
+  for (const int dof : blocks.dofs)
+    VP_CHECK(dof >= 0 && dof < static_cast<int>(free_index.size()), "block DOF out of range");
+  const auto free_of = [&](int dof) { return free_index[dof]; };
+  // Which (block, local column) pairs touch each free column.
+  struct Incidence {
+    int block;
+    int column;
+  };
+  std::vector<size_t> incidence_begin(free_count + 1, 0);
+  for (const int dof : blocks.dofs)
+    if (free_of(dof) >= 0) ++incidence_begin[free_of(dof) + 1];
+  for (int j = 0; j < free_count; ++j) incidence_begin[j + 1] += incidence_begin[j];
+  std::vector<Incidence> incidence(incidence_begin.back());
+  {
+    std::vector<size_t> fill(incidence_begin.begin(), incidence_begin.end() - 1);
+    for (size_t b = 0; b < blocks.count(); ++b)
+      for (size_t p = blocks.offsets[b]; p < blocks.offsets[b + 1]; ++p)
+        if (const int j = free_of(blocks.dofs[p]); j >= 0)
+          incidence[fill[j]++] = {static_cast<int>(b), static_cast<int>(p - blocks.offsets[b])};
+  }
+  // Column by column: the distinct free rows of the touching blocks, in order, then the
+  // slot of every value of those blocks in this column.
+  plan_slots_.assign(block_first.back(), -1);
+  std::vector<int> outer(free_count + 1, 0), inner;
+  inner.reserve(block_first.back());  // an upper bound; pages never written cost nothing
+  std::vector<int> last_column(free_count, -1), position(free_count, 0), rows;
+  for (int j = 0; j < free_count; ++j) {
+    rows.clear();
+    for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
+      const int b = incidence[q].block;
+      for (size_t p = blocks.offsets[b]; p < blocks.offsets[b + 1]; ++p)
+        if (const int i = free_of(blocks.dofs[p]); i >= 0 && last_column[i] != j) {
+          last_column[i] = j;
+          rows.push_back(i);
+        }
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const int i : rows) {
+      position[i] = static_cast<int>(inner.size());
+      inner.push_back(i);
+    }
+    outer[j + 1] = static_cast<int>(inner.size());
+    for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
+      const int b = incidence[q].block;
+      const size_t begin = blocks.offsets[b], m = blocks.offsets[b + 1] - begin;
+      int* slot = plan_slots_.data() + block_first[b] + incidence[q].column * m;
+      for (size_t r = 0; r < m; ++r)
+        if (const int i = free_of(blocks.dofs[begin + r]); i >= 0) slot[r] = position[i];
+    }
+  }
+  plan_pattern_.resize(free_count, free_count);
+  plan_pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), plan_pattern_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), plan_pattern_.innerIndexPtr());
+  std::fill(plan_pattern_.valuePtr(), plan_pattern_.valuePtr() + inner.size(), 0.0);
+  plan_terms_.clear();
+  for (const Contribution& c : terms) plan_terms_.push_back(c.term);
+  plan_free_index_ = free_index;
+}
+
+bool TangentAssembler::begin_scatter(const std::vector<Contribution>& terms,
+                                     const std::vector<int>& free_index, SparseMatrix* matrix) {
+  reused_ = false;
+  scatter_weights_.clear();
+  if (terms.empty() || !std::all_of(terms.begin(), terms.end(), [](const Contribution& c) {
+        return c.term->has_fixed_hessian_pattern();
+      }))
+    return false;
+  bool same_plan = terms.size() == plan_terms_.size() && free_index == plan_free_index_;
+  for (size_t k = 0; same_plan && k < terms.size(); ++k)
+    same_plan = terms[k].term == plan_terms_[k];
+  if (!same_plan) build_scatter_plan(terms, free_index);
+  take_pattern(plan_pattern_, matrix);
+  scatter_values_ = matrix->valuePtr();
+  for (const Contribution& c : terms) scatter_weights_.push_back(c.weight);
+  reused_ = same_plan;
+  return true;
+}
+
+HessianScatter TangentAssembler::scatter(int index) const {
+  VP_CHECK(index >= 0 && index < static_cast<int>(scatter_weights_.size()),
+           "scatter() without a matching begin_scatter()");
+  HessianScatter destination;
+  destination.values = scatter_values_;
+  destination.slots = plan_slots_.data() + plan_begins_[index];
+  destination.weight = scatter_weights_[index];
+  return destination;
 }
 
 }  // namespace valveplan::fem
