@@ -1,0 +1,143 @@
+// Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
+// built-in prolapse and dilated valves, at the default mesh, converge to a closed
+// equilibrium at 100 mmHg and leak (ROA above the paper's severity threshold / 0.2 cm^2);
+// P2 billows above the annular plane; no leaflet passes through another (every contact
+// pair stays apart); and the same valve written as .feb, .inp and .vtk and read back
+// is in equilibrium at that state with the same metrics within 1 %. Slow: minutes.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "fem/io/scenario_reader.hpp"
+#include "fem/solver/model_builder.hpp"
+#include "fem/solver/model_problem.hpp"
+#include "fem/solver/simulation.hpp"
+#include "fem/valve/valve_export.hpp"
+#include "fem/valve/valve_import.hpp"
+#include "fem/valve/valve_scenario.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+struct Closure {
+  Scenario scenario;
+  ValveModel valve;
+  SimulationResult result;
+};
+
+Closure close_valve(const std::string& name) {
+  Closure c;
+  c.scenario = parse_scenario("valve = \"" + name + "\"\n", "closure.toml");
+  c.valve = load_valve(c.scenario);
+  c.scenario = complete_valve_scenario(c.scenario, c.valve);
+  validate_scenario(c.scenario, c.valve.mesh);
+  c.result = simulate(c.scenario, c.valve.mesh);
+  return c;
+}
+
+/// Closest admissible contact pair at x [mm] (R_out when none is within range).
+double closest_pair(const Closure& c, const VectorXd& x) {
+  ModelBuild build = build_model(c.scenario, c.valve.mesh);
+  build.model->update_state(x);  // the accepted state of the contact's normal test
+  double closest = build.contact->potential().parameters().r_out;
+  for (const ContactPair& pair : build.contact->active_pairs(x))
+    closest = std::min(closest, pair.distance);
+  return closest;
+}
+
+double highest_above_annulus(const Closure& c, const VectorXd& x, const std::string& set) {
+  double highest = -1e300;
+  for (int e : c.valve.mesh.shell_sets.at(set))
+    for (int k = 0; k < c.valve.mesh.shells[e].node_count(); ++k) {
+      const Vec3 p = x.segment<3>(3 * c.valve.mesh.shells[e].nodes[k]);
+      const AnnularPlane& plane = c.valve.landmarks.annular_plane;
+      highest = std::max(highest, (p - plane.centroid).dot(plane.normal));
+    }
+  return highest;
+}
+
+TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
+  const Closure c = close_valve("builtin:prolapse");
+  ASSERT_TRUE(c.result.converged) << c.result.message;
+  ASSERT_EQ(c.result.metrics.size(), 1u);
+  const ClinicalMetrics& m = c.result.metrics.back();
+  const VectorXd& x = c.result.positions.back();
+  std::printf("prolapse: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
+              "above the annular plane, %d Newton iterations\n",
+              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
+              highest_above_annulus(c, x, "P2"), c.result.newton_iterations);
+  EXPECT_GT(m.roa.area_cm2, 0.4);  // severe (the paper's threshold)
+  EXPECT_GT(m.contact.area_cm2, 0.0);
+  EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
+  EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds: no leaflet passes through
+  EXPECT_GT(m.s1_p95_kpa, 50.0);
+  EXPECT_LT(m.s1_p95_kpa, 2000.0);
+
+  // Round trip: the same valve from .feb, .inp and .vtk (with its side file) is in
+  // equilibrium at the closed state and gives the same metrics within 1 %.
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("valveplan_closure_" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const ValveModel& original = c.valve;
+  ModelBuild original_build = build_model(c.scenario, original.mesh);
+  original_build.model->update_state(x);
+  const ModelProblem original_problem(*original_build.model, 1.0);
+  VectorXd original_residual(original_problem.size());
+  original_problem.evaluate(original_build.model->free_part(x), &original_residual, nullptr);
+  for (const std::string extension : {".feb", ".inp", ".vtk"}) {
+    const std::filesystem::path mesh = folder / ("valve" + extension);
+    const std::filesystem::path side = folder / ("valve" + extension + ".toml");
+    if (extension == ".feb") write_valve_feb(original, febio_options_from_scenario(c.scenario), mesh);
+    if (extension == ".inp") write_valve_inp(original, mesh);
+    if (extension == ".vtk") write_valve_vtk(original, mesh);
+    write_valve_side_file(original, side);
+    const ValveModel imported = read_valve(mesh, side);
+    ASSERT_EQ(imported.mesh.node_count(), original.mesh.node_count()) << extension;
+    Scenario scenario = parse_scenario("valve = \"" + mesh.string() + "\"\nlandmarks = \"" +
+                                           side.string() + "\"\n",
+                                       "closure.toml");
+    scenario = complete_valve_scenario(scenario, imported);
+    validate_scenario(scenario, imported.mesh);
+    ModelBuild build = build_model(scenario, imported.mesh);
+    build.model->update_state(x);
+    const ModelProblem problem(*build.model, 1.0);
+    const VectorXd y = build.model->free_part(x);
+    VectorXd residual(problem.size());
+    problem.evaluate(y, &residual, nullptr);
+    // The same residual as the original model's at x (both with x as the contact's
+    // accepted state: the run's own equilibrium used the previous increment's, so neither
+    // is exactly zero here).
+    EXPECT_LT((residual - original_residual).norm(), 1e-9 * problem.force_scale(y)) << extension;
+    ASSERT_TRUE(build.membrane);
+    const ClinicalMetricsOptions options = metrics_options(scenario, imported.mesh);
+    const std::vector<ElementStressStrain> recovered = membrane_stress_strain(*build.membrane, x);
+    std::vector<double> stress(imported.mesh.shells.size()), strain(imported.mesh.shells.size());
+    for (size_t k = 0; k < recovered.size(); ++k) {
+      const int shell = build.membrane->elements()[k].shell_index;
+      stress[shell] = 1e3 * recovered[k].first_principal_stress;
+      strain[shell] = recovered[k].first_principal_strain;
+    }
+    const ClinicalMetrics again =
+        clinical_metrics(imported.mesh, x, stress, strain, build.contact.get(), options);
+    EXPECT_NEAR(again.roa.area_cm2, m.roa.area_cm2, 0.01 * m.roa.area_cm2) << extension;
+    EXPECT_NEAR(again.contact.area_cm2, m.contact.area_cm2, 0.01 * m.contact.area_cm2)
+        << extension;
+    EXPECT_NEAR(again.s1_p95_kpa, m.s1_p95_kpa, 0.01 * m.s1_p95_kpa) << extension;
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(ValveClosureSlow, DilatedValveLeaks) {
+  const Closure c = close_valve("builtin:dilated");
+  ASSERT_TRUE(c.result.converged) << c.result.message;
+  const ClinicalMetrics& m = c.result.metrics.back();
+  std::printf("dilated: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa\n",
+              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa);
+  EXPECT_GT(m.roa.area_cm2, 0.2);
+  EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
+}
+
+}  // namespace
+}  // namespace valveplan::fem
