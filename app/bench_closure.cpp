@@ -12,10 +12,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
+#include "fem/io/vtk_writer.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
 
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     };
   // The solver options the scenario cannot set (benchmark experiments).
-  if (rounds > 0) scenario.solver.max_inertia_rounds = rounds;
+  if (rounds > 0) scenario.solver.max_damped_steps = rounds;
   const SimulationResult result = simulate(scenario, valve.mesh, hooks);
   const double wall = seconds_since(start);
   int increments = 0, failed = 0;
@@ -120,6 +122,17 @@ int main(int argc, char** argv) {
                                         .z());
     std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
   }
-  if (!out.empty()) write_results(out, scenario, "", valve.mesh, result);
+  if (!out.empty()) {
+    std::filesystem::create_directories(out);
+    write_results(out, scenario, "", valve.mesh, result);
+    // The reference and the last state in the valve frame, for looking at the closed shape.
+    Mesh local = valve.mesh;
+    for (int n = 0; n < local.node_count(); ++n)
+      local.nodes[n] = valve.landmarks.frame.to_local(valve.mesh.nodes[n]);
+    write_vtk(local, std::filesystem::path(out) / "reference_valve_frame.vtk");
+    for (int n = 0; n < local.node_count(); ++n)
+      local.nodes[n] = valve.landmarks.frame.to_local(result.positions.back().segment<3>(3 * n));
+    write_vtk(local, std::filesystem::path(out) / "closed_valve_frame.vtk");
+  }
   return converged ? 0 : 1;
 }

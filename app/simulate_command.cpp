@@ -112,7 +112,7 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
     line << "increment to t = " << attempt.time << " (dt " << attempt.increment << "): "
          << (attempt.accepted ? "converged" : "cut back") << ", " << attempt.iterations
          << " Newton iterations";
-    if (attempt.rounds > 0) line << " in " << attempt.rounds << " pseudo-inertia rounds";
+    if (attempt.rounds > 0) line << " in " << attempt.rounds << " pseudo-transient steps";
     if (!attempt.accepted) line << " (" << attempt.newton.message << ")";
     log.detail(line.str(), {{"time", attempt.time}, {"accepted", attempt.accepted}});
   };

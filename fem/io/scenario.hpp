@@ -88,7 +88,7 @@ struct SolverSpec {
   double residual_tolerance = 1e-8;  ///< relative to the load scale [-]
   int max_iterations = 30;           ///< Newton iterations per increment
   double mass_damping = 0.0;         ///< rho/dt^2 scale of the pseudo-inertia [N/mm^3]; 0 = off
-  int max_inertia_rounds = 50;       ///< pseudo-inertia rounds per increment before a cut-back
+  int max_damped_steps = 300;        ///< pseudo-transient steps per increment before a cut-back
 };
 
 /// Springs tying each node of a set to its reference position (zero rest length), e.g. a

@@ -208,11 +208,11 @@ SolverSpec read_solver(const TomlTableReader& table, SolverSpec solver) {
   }
   solver.mass_damping =
       table.real_in("mass_damping", solver.mass_damping, non_negative, ">= 0 [N/mm^3]");
-  if (const std::optional<long long> rounds = table.integer("max_inertia_rounds")) {
+  if (const std::optional<long long> rounds = table.integer("max_damped_steps")) {
     if (*rounds < 1 || *rounds > 10000)
-      table.fail("max_inertia_rounds", "value " + std::to_string(*rounds) +
+      table.fail("max_damped_steps", "value " + std::to_string(*rounds) +
                                            " is out of range: must be in [1, 10000]");
-    solver.max_inertia_rounds = static_cast<int>(*rounds);
+    solver.max_damped_steps = static_cast<int>(*rounds);
   }
   return solver;
 }
@@ -404,7 +404,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     scenario.contact.enabled = true;
     scenario.metrics.enabled = true;
     // Closure from the open, unloaded reference: the leaflets swing shut through states
-    // with no tension, which only pseudo-inertia rounds get through (docs/scenario.md).
+    // with no tension, which only pseudo-transient steps get through (docs/scenario.md).
     scenario.solver.mass_damping = valve_mass_damping;
   } else {
     for (const char* key : {"landmarks", "generator", "annulus"})
@@ -482,7 +482,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     scenario.solver = read_solver(
         TomlTableReader(*table, "solver", file_name,
                         {"residual_tolerance", "max_iterations", "mass_damping",
-                         "max_inertia_rounds"}),
+                         "max_damped_steps"}),
         scenario.solver);
 
   if (const toml::table* table = root.table("metrics"))

@@ -22,58 +22,123 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
   return solve_newton(problem, y, linear_solver, newton);
 }
 
+// Pseudo-transient continuation (Kelley & Keyes 1998, "Convergence analysis of
+// pseudo-transient continuation", SIAM J. Numer. Anal. 35): each iteration is one Newton
+// step of the mass-damped problem anchored at the current iterate,
+//     (K + s M) d = -r,   s = c * factor,
+// so r is the static residual (the inertia gradient vanishes at its anchor) and only the
+// tangent is regularized. The damping follows the residual (switched evolution
+// relaxation): factor *= |r_new| / |r_old|, so it fades to plain Newton near equilibrium.
+// A step that is inadmissible or multiplies the residual by more than 4 is retried from
+// the same iterate with 4x the damping. Every accepted state is judged on the static
+// residual alone.
+NewtonReport solve_pseudo_transient(const Model& model, double t, const SteppingOptions& options,
+                                    SolverWorkspace* workspace, VectorXd* y, int* iterations,
+                                    int* rounds) {
+  LinearSolver* linear_solver = &workspace->linear_solver;
+  VectorXd trial = *y;
+  InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
+  const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler, options.timings);
+  const double tolerance =
+      std::max(options.absolute_tolerance, options.relative_tolerance * damped.force_scale(trial));
+  constexpr double min_factor = 1e-12, max_factor = 4096.0, max_growth = 4.0;
+  double factor = 1.0;
+  auto set_damping = [&](double f) {
+    inertia.set_time_step(options.inertia_time_step / std::sqrt(f));
+  };
+  set_damping(factor);
+  NewtonReport report;
+  VectorXd residual(damped.size()), trial_residual(damped.size());
+  SparseMatrix tangent, trial_tangent;
+  // The inertia Hessian is diag(m) factor / dt^2 on the free DOFs: a change of the damping
+  // is a change of the tangent's diagonal.
+  const std::vector<int>& free_dofs = model.free_dofs();
+  const double base = 1.0 / (options.inertia_time_step * options.inertia_time_step);
+  auto add_damping = [&](SparseMatrix* matrix, double change) {
+    for (int i = 0; i < static_cast<int>(free_dofs.size()); ++i)
+      matrix->coeffRef(i, i) += change * base * options.dof_masses[free_dofs[i]];
+  };
+  double merit = damped.evaluate(trial, &residual, &tangent);
+  if (!std::isfinite(merit) || !residual.allFinite()) {
+    report.status = NewtonStatus::inadmissible_start;
+    report.message = "the starting state is inadmissible";
+    return report;
+  }
+  double norm = residual.norm();
+  report.residual_history.push_back(norm);
+  const int max_steps = std::max(1, options.max_damped_steps);
+  for (int step = 0;; ++step) {
+    report.residual = norm;
+    report.iterations = step;
+    *rounds = step;
+    if (norm <= tolerance) {
+      report.status = NewtonStatus::converged;
+      *y = trial;
+      return report;
+    }
+    if (step >= max_steps) {
+      report.status = NewtonStatus::max_iterations;
+      report.message = "no static equilibrium in " + std::to_string(step) +
+                       " pseudo-transient steps";
+      return report;
+    }
+    ++*iterations;
+    const LinearSolveReport factor_report =
+        linear_solver->factorize(tangent, damped.is_symmetric(), options.newton.allow_shift);
+    VectorXd direction;
+    LinearSolveReport solve = factor_report;
+    if (factor_report.ok) solve = linear_solver->solve(-residual, &direction);
+    bool accepted = false;
+    if (factor_report.ok && solve.ok && direction.allFinite()) {
+      if (factor_report.shift > 0.0) ++report.shifted_iterations;
+      const double limit = damped.max_step(trial, trial + direction);
+      const double alpha = limit < 1.0 ? options.newton.step_safety * limit : 1.0;
+      const VectorXd candidate = trial + alpha * direction;
+      // Anchored at the candidate, the damped residual is the static one there.
+      inertia.set_anchor(model.full_state(candidate, t));
+      const double trial_merit = damped.evaluate(candidate, &trial_residual, &trial_tangent);
+      const double trial_norm = trial_residual.norm();
+      if (std::isfinite(trial_merit) && trial_residual.allFinite() &&
+          trial_norm <= max_growth * norm) {
+        const double next = std::clamp(factor * trial_norm / norm, min_factor, max_factor);
+        add_damping(&trial_tangent, next - factor);
+        factor = next;
+        tangent.swap(trial_tangent);
+        trial = candidate;
+        residual.swap(trial_residual);
+        norm = trial_norm;
+        report.step_lengths.push_back(alpha);
+        report.residual_history.push_back(norm);
+        accepted = true;
+      } else {
+        inertia.set_anchor(model.full_state(trial, t));
+      }
+    }
+    if (accepted) {
+      set_damping(factor);
+      continue;
+    }
+    if (factor >= max_factor) {
+      report.status = NewtonStatus::line_search_failed;
+      report.iterations = step + 1;
+      report.message = "pseudo-transient step rejected at the largest damping";
+      return report;
+    }
+    factor = std::min(max_factor, 4.0 * factor);
+    set_damping(factor);
+    damped.evaluate(trial, nullptr, &tangent);
+  }
+}
+
 // One increment to time t from the converged *y; on success *y is the new equilibrium.
 NewtonReport solve_increment(const Model& model, double t, const SteppingOptions& options,
                              SolverWorkspace* workspace, VectorXd* y, int* iterations,
                              int* rounds) {
+  if (options.dof_masses.size() == model.dof_count())
+    return solve_pseudo_transient(model, t, options, workspace, y, iterations, rounds);
   LinearSolver* linear_solver = &workspace->linear_solver;
   const ModelProblem static_problem(model, t, {}, &workspace->assembler, options.timings);
   VectorXd trial = *y;
-  if (options.dof_masses.size() == model.dof_count()) {
-    // Proximal (mass-damped) solves, re-anchored at each result, until the static solve
-    // from the current iterate converges. The damping adapts: a round that fails is
-    // retried from its anchor with 4x the damping (shorter move), a round that converges
-    // easily halves it (longer moves), within [1/64, 4^6] of the given damping.
-    InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
-    double factor = 1.0;
-    constexpr double min_factor = 1.0 / 64.0, max_factor = 4096.0;
-    NewtonReport last;
-    for (int round = 0; round < options.max_inertia_rounds; ++round) {
-      *rounds = round + 1;
-      const VectorXd anchor = trial;
-      inertia.set_anchor(model.full_state(trial, t));
-      inertia.set_time_step(options.inertia_time_step / std::sqrt(factor));
-      const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler,
-                                options.timings);
-      NewtonOptions newton = options.newton;
-      newton.residual_tolerance = std::max(options.absolute_tolerance,
-                                           options.relative_tolerance * damped.force_scale(trial));
-      last = solve_newton(damped, &trial, linear_solver, newton);
-      *iterations += last.iterations;
-      if (!last.converged()) {
-        trial = anchor;
-        if (factor >= max_factor) return last;
-        factor = std::min(max_factor, 4.0 * factor);
-        continue;
-      }
-      if (last.iterations <= options.easy_iterations) factor = std::max(min_factor, 0.5 * factor);
-      // Until the last round, a short static attempt: far from equilibrium another
-      // proximal round is cheaper than a long Newton run on the undamped problem.
-      const bool last_round = round + 1 == options.max_inertia_rounds;
-      VectorXd candidate = trial;
-      NewtonReport finish =
-          solve_static(static_problem, options, linear_solver, &candidate,
-                       last_round ? 0 : options.inertia_finish_iterations);
-      *iterations += finish.iterations;
-      if (finish.converged()) {
-        *y = candidate;
-        return finish;
-      }
-    }
-    last.status = NewtonStatus::max_iterations;
-    last.message = "pseudo-inertia rounds exhausted before static equilibrium";
-    return last;
-  }
   NewtonReport report = solve_static(static_problem, options, linear_solver, &trial);
   *iterations += report.iterations;
   if (report.converged()) *y = trial;

@@ -2,8 +2,11 @@
 // the step's end, each solved by Newton; an increment that fails is cut back (halved) and
 // retried from the last converged state, one that converges easily lets the next grow.
 // Optional pseudo-inertia (mass damping, implicit Euler with zero velocity) regularizes
-// each increment; the increment is then finished by a Newton solve without it, so every
-// accepted state is a static equilibrium (residual with inertia removed below tolerance).
+// each increment by pseudo-transient continuation: Newton steps on the tangent plus a
+// foundation stiffness anchored at the current iterate, fading as the residual falls, so
+// the residual each step is judged on is the static one and every accepted state is a
+// static equilibrium (residual with inertia removed below tolerance). History-dependent
+// terms (the contact pair filter) are updated to each accepted state, for the next one.
 #pragma once
 
 #include <functional>
@@ -36,10 +39,7 @@ struct SteppingOptions {
   double absolute_tolerance = 1e-12;  ///< floor on the residual tolerance [N]
   VectorXd dof_masses;                ///< lumped mass per full DOF for pseudo-inertia; empty = off
   double inertia_time_step = 1.0;     ///< dt of the pseudo-inertia [s]
-  int max_inertia_rounds = 50;        ///< proximal solves per increment before giving up
-  /// Newton iterations of the static solve that follows each proximal round but the last
-  /// (the last gets newton.max_iterations).
-  int inertia_finish_iterations = 8;
+  int max_damped_steps = 300;         ///< pseudo-transient steps per increment before a cut-back
   int easy_iterations = 5;            ///< increments converging within this grow
   double growth = 1.5;
   double cutback = 0.5;
@@ -52,8 +52,8 @@ struct IncrementRecord {
   double time = 0.0;
   double increment = 0.0;
   bool accepted = false;
-  int iterations = 0;   ///< Newton iterations of the attempt, pseudo-inertia rounds included
-  int rounds = 0;       ///< pseudo-inertia rounds used (0 without pseudo-inertia)
+  int iterations = 0;   ///< linear solves of the attempt (Newton or pseudo-transient steps)
+  int rounds = 0;       ///< pseudo-transient steps of the final solve (0 without pseudo-inertia)
   NewtonReport newton;  ///< the final (static) Newton solve of the increment
 };
 
