@@ -130,9 +130,12 @@ int main(int argc, char** argv) {
     for (int n = 0; n < local.node_count(); ++n)
       local.nodes[n] = valve.landmarks.frame.to_local(valve.mesh.nodes[n]);
     write_vtk(local, std::filesystem::path(out) / "reference_valve_frame.vtk");
-    for (int n = 0; n < local.node_count(); ++n)
-      local.nodes[n] = valve.landmarks.frame.to_local(result.positions.back().segment<3>(3 * n));
-    write_vtk(local, std::filesystem::path(out) / "closed_valve_frame.vtk");
+    if (!result.positions.empty()) {
+      for (int n = 0; n < local.node_count(); ++n)
+        local.nodes[n] =
+            valve.landmarks.frame.to_local(result.positions.back().segment<3>(3 * n));
+      write_vtk(local, std::filesystem::path(out) / "closed_valve_frame.vtk");
+    }
   }
   return converged ? 0 : 1;
 }

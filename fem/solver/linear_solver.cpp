@@ -113,7 +113,7 @@ struct LinearSolver::Impl {
 
   // Right-preconditioned restarted GMRES on `matrix` with the Cholesky preconditioner.
   // Returns iterations, or -1 when not converged.
-  int gmres(const VectorXd& b, VectorXd* x) const {
+  int gmres(const VectorXd& b, VectorXd* x, double tolerance) const {
     const int n = static_cast<int>(b.size());
     const int restart = 40;
     const double b_norm = std::max(b.norm(), 1e-300);
@@ -122,7 +122,7 @@ struct LinearSolver::Impl {
     while (total < options.gmres_max_iterations) {
       VectorXd r = b - matrix * (*x);
       double beta = r.norm();
-      if (beta <= options.gmres_tolerance * b_norm) return total;
+      if (beta <= tolerance * b_norm) return total;
       Eigen::MatrixXd v(n, restart + 1), z(n, restart);
       Eigen::MatrixXd h = Eigen::MatrixXd::Zero(restart + 1, restart);
       Eigen::VectorXd g = Eigen::VectorXd::Zero(restart + 1);
@@ -151,7 +151,7 @@ struct LinearSolver::Impl {
         h(k + 1, k) = 0.0;
         g[k + 1] = -sn[k] * g[k];
         g[k] = cs[k] * g[k];
-        if (std::abs(g[k + 1]) <= options.gmres_tolerance * b_norm) {
+        if (std::abs(g[k + 1]) <= tolerance * b_norm) {
           ++k;
           ++total;
           break;
@@ -162,7 +162,7 @@ struct LinearSolver::Impl {
       *x += z.leftCols(k) * y;
     }
     const double final_residual = (b - matrix * (*x)).norm();
-    return final_residual <= 1e3 * options.gmres_tolerance * b_norm ? total : -1;
+    return final_residual <= 1e3 * tolerance * b_norm ? total : -1;
   }
 };
 
@@ -269,7 +269,8 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   return report;
 }
 
-LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution) const {
+LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
+                                      double relative_tolerance) const {
   const Impl& s = *impl_;
   VP_CHECK(s.factored, "solve() before a successful factorize()");
   struct Account {
@@ -291,7 +292,10 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution) c
     report.ok = s.cholesky.info() == Eigen::Success && solution->allFinite();
     return report;
   }
-  const int iterations = s.gmres(rhs, solution);
+  const double tolerance = relative_tolerance > 0.0
+                               ? std::max(relative_tolerance, s.options.gmres_tolerance)
+                               : s.options.gmres_tolerance;
+  const int iterations = s.gmres(rhs, solution, tolerance);
   report.gmres_iterations = iterations;
   if (iterations >= 0) {
     report.ok = true;

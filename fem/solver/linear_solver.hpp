@@ -49,8 +49,11 @@ class LinearSolver {
   /// the unshifted K, preconditioned by the (shifted if needed) Cholesky factor of its
   /// symmetric part, i.e. the exact Newton direction (a regularized one would make Newton
   /// converge only linearly on follower loads); UMFPACK LU when GMRES stagnates.
+  /// `relative_tolerance` > 0 loosens GMRES to ||K d - b|| <= it * ||b|| (an inexact Newton
+  /// step; never tighter than the options' gmres_tolerance); <= 0 uses the options'.
   /// Requires a successful factorize().
-  LinearSolveReport solve(const VectorXd& rhs, VectorXd* solution) const;
+  LinearSolveReport solve(const VectorXd& rhs, VectorXd* solution,
+                          double relative_tolerance = 0.0) const;
   /// Back-substitution with the Cholesky factor of the last symmetric (part of the) matrix.
   VectorXd solve_symmetric_part(const VectorXd& rhs) const;
   bool has_factorization() const;

@@ -28,7 +28,10 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 //     (K + s M) d = -r,   s = c * factor,
 // so r is the static residual (the inertia gradient vanishes at its anchor) and only the
 // tangent is regularized. The damping follows the residual (switched evolution
-// relaxation): factor *= |r_new| / |r_old|, so it fades to plain Newton near equilibrium.
+// relaxation, made eager): factor *= |r_new| / |r_old| when the residual grows and at
+// least halves when it falls, so it fades to plain Newton near equilibrium. (Plain SER,
+// factor *= |r_new| / |r_old| throughout, crawled: on the normal valve the residual fell
+// ~1e-3 per step at a factor of ~150 for hundreds of steps.)
 // A step that is inadmissible or multiplies the residual by more than 4 is retried from
 // the same iterate with 4x the damping. Every accepted state is judged on the static
 // residual alone.
@@ -39,8 +42,8 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
   VectorXd trial = *y;
   InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
   const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler, options.timings);
-  const double tolerance =
-      std::max(options.absolute_tolerance, options.relative_tolerance * damped.force_scale(trial));
+  const double scale = damped.force_scale(trial);
+  const double tolerance = std::max(options.absolute_tolerance, options.relative_tolerance * scale);
   constexpr double min_factor = 1e-12, max_factor = 4096.0, max_growth = 4.0;
   double factor = 1.0;
   auto set_damping = [&](double f) {
@@ -87,7 +90,10 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
         linear_solver->factorize(tangent, damped.is_symmetric(), options.newton.allow_shift);
     VectorXd direction;
     LinearSolveReport solve = factor_report;
-    if (factor_report.ok) solve = linear_solver->solve(-residual, &direction);
+    // Inexact steps far from equilibrium (forcing term ~ |r| / force scale, Eisenstat &
+    // Walker 1996), exact ones near it: only non-symmetric tangents iterate (GMRES).
+    const double forcing = std::min(1e-3, norm / std::max(scale, 1e-300));
+    if (factor_report.ok) solve = linear_solver->solve(-residual, &direction, forcing);
     bool accepted = false;
     if (factor_report.ok && solve.ok && direction.allFinite()) {
       if (factor_report.shift > 0.0) ++report.shifted_iterations;
@@ -100,7 +106,9 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
       const double trial_norm = trial_residual.norm();
       if (std::isfinite(trial_merit) && trial_residual.allFinite() &&
           trial_norm <= max_growth * norm) {
-        const double next = std::clamp(factor * trial_norm / norm, min_factor, max_factor);
+        const double ratio = trial_norm / norm;
+        const double next =
+            std::clamp(factor * (ratio < 1.0 ? std::min(ratio, 0.5) : ratio), min_factor, max_factor);
         add_damping(&trial_tangent, next - factor);
         factor = next;
         tangent.swap(trial_tangent);

@@ -122,3 +122,30 @@ TEST(Protocol, PseudoInertiaLeavesTheEquilibriumUnchanged) {
 
 }  // namespace
 }  // namespace valveplan::fem
+
+namespace valveplan::fem {
+namespace {
+
+// Pseudo-transient continuation: the whole inflation in one increment with no cut-backs
+// allowed must reach the equilibrium plain Newton reaches through small increments (judged
+// on the static residual alone). Plain Newton also manages this disc in one increment (8
+// iterations); the valve closures are where it does not (slow tests).
+TEST(Protocol, PseudoTransientStepsReachTheEquilibriumInOneIncrement) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  const Scenario reference = test::inflation_scenario();
+  Scenario one_shot = reference;
+  one_shot.steps.front().initial_increment = 1.0;
+  one_shot.steps.front().max_increment = 1.0;
+  one_shot.steps.front().min_increment = 1.0;  // no cut-back
+  Scenario damped = one_shot;
+  damped.solver.mass_damping = 1e-3;
+  const SimulationResult a = simulate(reference, mesh);
+  const SimulationResult b = simulate(damped, mesh);
+  ASSERT_TRUE(a.converged) << a.message;
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_EQ(b.steps.front().increments, 1);
+  EXPECT_LT((a.positions.back() - b.positions.back()).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+}  // namespace
+}  // namespace valveplan::fem
