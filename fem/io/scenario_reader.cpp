@@ -254,6 +254,7 @@ constexpr GeneratorRealKey generator_reals[] = {
     {"chord_stiffness", &P::chord_stiffness},
     {"prolapse_chord_stiffness", &P::prolapse_chord_stiffness},
     {"chord_slack", &P::chord_slack},
+    {"prolapse_chord_slack", &P::prolapse_chord_slack},
 };
 constexpr GeneratorIntegerKey generator_integers[] = {
     {"circumferential_divisions", &P::circumferential_divisions},

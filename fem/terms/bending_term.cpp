@@ -159,10 +159,7 @@ void append_angle_changes(const std::vector<BendingTerm::Hinge<N>>& hinges, cons
                           std::vector<double>* out) {
   for (const auto& hinge : hinges) {
     const double theta = hinge_angles<N>(gather<N>(x, hinge.nodes), hinge.stencil).bending;
-    double change = theta - hinge.rest.bending;
-    if (change > std::numbers::pi) change -= 2.0 * std::numbers::pi;
-    if (change <= -std::numbers::pi) change += 2.0 * std::numbers::pi;
-    out->push_back(change);
+    out->push_back(unwrapped_bending_change(theta, hinge.rest));
   }
 }
 
@@ -287,6 +284,19 @@ std::vector<double> BendingTerm::hinge_angle_changes(const VectorXd& x) const {
   append_angle_changes<5>(mixed_pairs_, x, &out);
   append_angle_changes<6>(quad_pairs_, x, &out);
   return out;
+}
+
+void BendingTerm::update_state(const VectorXd& x) {
+  const auto record = [&](auto* hinges) {
+    for (auto& hinge : *hinges) {
+      constexpr int n = static_cast<int>(std::tuple_size_v<decltype(hinge.nodes)>);
+      const double theta = hinge_angles<n>(gather<n>(x, hinge.nodes), hinge.stencil).bending;
+      if (std::isfinite(theta)) hinge.rest.accepted_change = unwrapped_bending_change(theta, hinge.rest);
+    }
+  };
+  record(&triangle_pairs_);
+  record(&mixed_pairs_);
+  record(&quad_pairs_);
 }
 
 std::vector<double> BendingTerm::hinge_stiffnesses() const {

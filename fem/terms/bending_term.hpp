@@ -84,8 +84,13 @@ class BendingTerm final : public EnergyTerm {
 
   /// Number of hinges (interior edges).
   int hinge_count() const;
-  /// theta - theta0 per hinge at x [rad] (order: triangle pairs, mixed, quad pairs).
+  /// theta - theta0 per hinge at x [rad], unwrapped about the last accepted state (order:
+  /// triangle pairs, mixed, quad pairs).
   std::vector<double> hinge_angle_changes(const VectorXd& x) const;
+  /// Records each hinge's unwrapped angle change at the accepted state x, so that a hinge
+  /// folded past pi keeps its sign on the way (see hinge_bending_kernel.hpp). Folds within
+  /// one increment beyond pi from the accepted state are still wrapped.
+  void update_state(const VectorXd& x) override;
   /// k per hinge [N mm], same order.
   std::vector<double> hinge_stiffnesses() const;
   /// D [N mm].

@@ -149,6 +149,10 @@ double wrap_angle(double angle) {
 
 }  // namespace
 
+double unwrapped_bending_change(double theta, const HingeRest& rest) {
+  return rest.accepted_change + wrap_angle(theta - rest.bending - rest.accepted_change);
+}
+
 template <int N>
 HingeAngles hinge_angles(const StencilPositions<N>& positions, const HingeStencil<N>& stencil) {
   const Vec3 na = stencil.normal_a.evaluate(positions);
@@ -177,7 +181,7 @@ double hinge_bending_energy(const StencilPositions<N>& positions, const HingeSte
     return std::numeric_limits<double>::infinity();
   if (stencil.twist && !twist_angle(na, nb, edge, want_hessian, &twist))
     return std::numeric_limits<double>::infinity();
-  const double bending_change = wrap_angle(bending.value - rest.bending);
+  const double bending_change = unwrapped_bending_change(bending.value, rest);
   const double twist_change = stencil.twist ? twist.value - rest.twist : 0.0;
   const double k = rest.stiffness;
   const double energy = k * (bending_change * bending_change + twist_change * twist_change);

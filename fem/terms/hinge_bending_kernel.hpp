@@ -20,7 +20,10 @@
 //    HingeStencil::twist is set (hinges with a quad, whose diagonal normal need not be
 //    perpendicular to the edge). Without it a quad grid would only see the curvatures
 //    along its own grid lines and its stiffness would depend on the bending direction.
-// Energy E = k [wrap(theta - theta0)^2 + (tau - tau0)^2] (the twist part only with twist).
+// Energy E = k [phi^2 + (tau - tau0)^2] (the twist part only with twist), with the bending
+// change phi = phi_a + wrap(theta - theta0 - phi_a) unwrapped about the change phi_a at the
+// last accepted state (HingeRest::accepted_change): a hinge folding past pi keeps stiffening
+// instead of jumping to -pi (a wrapped angle made the gradient jump by 4 pi k there).
 //
 // Derivatives, in u = (nA, nB, e) in R^9 with r^2 = s^2 + c^2, P_v = I - v^ v^T:
 //   dtheta = (c ds - s dc) / r^2,
@@ -80,14 +83,20 @@ struct HingeRest {
   double stiffness = 0.0;  ///< k [N mm]
   double bending = 0.0;    ///< theta0 [rad]
   double twist = 0.0;      ///< tau0 [rad]
+  /// theta - theta0 at the last accepted state, unwrapped (may exceed pi) [rad]; 0 at the
+  /// reference. Set by BendingTerm::update_state.
+  double accepted_change = 0.0;
 };
+
+/// The bending change theta - theta0 unwrapped about rest.accepted_change (see above).
+double unwrapped_bending_change(double theta, const HingeRest& rest);
 
 /// theta and tau at X.
 template <int N>
 HingeAngles hinge_angles(const StencilPositions<N>& positions, const HingeStencil<N>& stencil);
 
-/// Hinge energy E = k [wrap(theta - theta0)^2 + (tau - tau0)^2] [N mm] (the twist part only
-/// when stencil.twist); wrap() maps into (-pi, pi]. When non-null, *gradient (3N,
+/// Hinge energy E = k [phi^2 + (tau - tau0)^2] [N mm] (the twist part only when
+/// stencil.twist; phi = unwrapped_bending_change). When non-null, *gradient (3N,
 /// node-major) and *hessian (3N x 3N) are overwritten with dE/dx and d2E/dx2. Returns
 /// +inf (derivatives untouched) for a degenerate element or edge.
 template <int N>

@@ -209,6 +209,8 @@ ValveModel builtin_valve(std::string_view name, const MitralValveParameters& par
     valve = parametric_mitral_valve(parameters);
     for (auto& [group, stiffness] : valve.chord_stiffness)
       if (group.ends_with("_P2")) stiffness = parameters.prolapse_chord_stiffness;
+    for (auto& [group, slack] : valve.chord_slack)
+      if (group.ends_with("_P2")) slack = parameters.prolapse_chord_slack;
   } else if (name == "builtin:dilated") {
     valve = parametric_mitral_valve(parameters, parameters.dilation_percent);
   } else {

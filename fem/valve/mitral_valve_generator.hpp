@@ -79,7 +79,8 @@ const std::vector<std::string>& builtin_valve_names();
 /// A built-in valve:
 ///  - builtin:normal: parametric_mitral_valve(parameters);
 ///  - builtin:prolapse: the same geometry, the P2 chord groups ("marginal_P2",
-///    "basal_P2") at prolapse_chord_stiffness (DESIGN.md §2: 30 mN/mm);
+///    "basal_P2") weakened and elongated: prolapse_chord_stiffness (DESIGN.md §2: 30 mN/mm)
+///    and prolapse_chord_slack (DESIGN.md §2's delta, 5 mm);
 ///  - builtin:dilated: parametric_mitral_valve(parameters, parameters.dilation_percent).
 /// Throws ConfigError("valve") for an unknown name, listing the known ones.
 ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters);

@@ -96,6 +96,7 @@ void MitralValveParameters::validate() const {
   require_closed("prolapse_chord_stiffness", prolapse_chord_stiffness, 0.0, infinity,
                  ">= 0 [N/mm]");
   require_closed("chord_slack", chord_slack, 0.0, infinity, ">= 0 [mm]");
+  require_closed("prolapse_chord_slack", prolapse_chord_slack, 0.0, infinity, ">= 0 [mm]");
 }
 
 }  // namespace valveplan::fem

@@ -7,6 +7,10 @@
 // The defaults describe a normal adult valve near the lower end of the usual ranges:
 // anteroposterior 28 mm, intercommissural 34 mm, saddle height 12 % of the intercommissural
 // width, anterior leaflet 19 mm high, P2 11.5 mm, commissures 7.5 mm, ~1 mm elements.
+// NOTE (issue 3, open): with these defaults and DESIGN §2's 5 mm chord slack the closed
+// valve leaks (ROA 1.1 cm^2: the leaflets dome into the atrium, leaving a central gap).
+// Measured alternatives are in the README ("Valve closure"); none is the default yet
+// because none makes normal close AND prolapse leak.
 // The frame the dimensions refer to is described in valve_landmarks.hpp.
 #pragma once
 
@@ -55,7 +59,7 @@ struct MitralValveParameters {
   /// q = 1 (a sine arch) puts ~12.5 mm at the middles of A1 and A3 for the defaults; q < 1
   /// gives a broader dome but indentations with vertical tangents, where the free-edge
   /// elements get long and skewed (q = 0.5: edges up to 3.7 mm, angles down to 14 deg).
-  /// Default 1.
+  /// Default 1. (q = 0.5 closed the gaps between A1/A3 and P1/P3 in the closure runs.)
   double anterior_profile_exponent = 1.0;
   /// Exponent q of the posterior scallops' and commissural leaflets' profiles [-]
   /// (q < 1 sharpens the clefts, as above). Default 1.
@@ -104,8 +108,15 @@ struct MitralValveParameters {
   /// Chord stiffness of the P2 groups in builtin:prolapse [N/mm]. Default 0.03.
   double prolapse_chord_stiffness = 0.03;
   /// Chord slack delta [mm], applied by the tension-only spring law on top of the
-  /// reference length. Default 5 (DESIGN.md §2).
+  /// reference length. Default 5 (DESIGN.md §2). On this generator's open reference the
+  /// free edges travel only ~2-4 mm away from the tips on closing, so 5 mm of slack lets
+  /// them rise to the annular plane (the normal valve leaks; 0.5 mm with taller, broader
+  /// leaflets closed it, README).
   double chord_slack = 5.0;
+  /// Chord slack of the P2 groups in builtin:prolapse [mm] (elongated P2 chords, with
+  /// prolapse_chord_stiffness the weakened ones). Default 5 (DESIGN.md §2's delta, so with
+  /// the default chord_slack only the stiffness differs).
+  double prolapse_chord_slack = 5.0;
 
   /// Throws ConfigError("generator.<member>", allowed range) for the first bad value.
   void validate() const;

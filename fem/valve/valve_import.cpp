@@ -351,10 +351,13 @@ void ValveImport::chord_groups(ValveModel* valve) {
     groups.push_back({"chordae_ungrouped", nullptr});
   }
 
+  // Chords the file gives no law for get DESIGN.md §2's f_s = 60 mN/mm and delta = 5 mm
+  // (the paper's values for its image-derived valves), whatever the generator's defaults.
+  constexpr double design_chord_slack = 5.0;
   const MitralValveParameters defaults;
   for (const Group& group : groups) {
     double stiffness = side_.chord_stiffness.value_or(defaults.chord_stiffness);
-    double slack = side_.chord_slack.value_or(defaults.chord_slack);
+    double slack = side_.chord_slack.value_or(design_chord_slack);
     const auto law = laws_.find(group.name);
     const bool entry_complete = group.entry && group.entry->stiffness && group.entry->slack;
     if (law != laws_.end() && !entry_complete) {

@@ -211,6 +211,47 @@ TEST(BendingHinges, AngleIsTheSignedFoldAngle) {
   EXPECT_LT(term.hinge_angle_changes(up)[0] * term.hinge_angle_changes(down)[0], 0.0);
 }
 
+// A hinge folded past pi through accepted states keeps its sign and keeps stiffening; a
+// wrapped angle would jump to -pi there and its moment would flip (the closure of a valve
+// stalled on such a fold: a 0.02 N jump in the residual for a 3e-4 mm move).
+TEST(BendingHinges, FoldPastPiIsUnwrappedAboutTheAcceptedState) {
+  Mesh mesh;
+  mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}};
+  mesh.shells.resize(2);
+  mesh.shells[0].nodes = {0, 1, 2, -1};
+  mesh.shells[1].nodes = {1, 0, 3, -1};
+  BendingTerm term(mesh, {0, 1}, 0.4, 0.6, 0.5);
+  const auto folded = [&](double angle) {
+    VectorXd x = mesh.reference_positions();
+    x.segment<3>(9) = Vec3(0.5, -std::cos(angle), std::sin(angle));
+    return x;
+  };
+  const double k = term.flexural_rigidity() / 2.0;
+  const double sign = term.hinge_angle_changes(folded(0.5))[0] > 0.0 ? 1.0 : -1.0;
+  // Accept the fold step by step up to 0.95 pi, then go to 1.05 pi.
+  for (double angle = 0.1; angle < 0.96 * std::numbers::pi; angle += 0.1)
+    term.update_state(folded(angle));
+  term.update_state(folded(0.95 * std::numbers::pi));
+  const VectorXd beyond = folded(1.05 * std::numbers::pi);
+  EXPECT_NEAR(term.hinge_angle_changes(beyond)[0], sign * 1.05 * std::numbers::pi, 1e-12);
+  const double expected = k * std::pow(1.05 * std::numbers::pi, 2);
+  EXPECT_NEAR(term.evaluate(beyond, nullptr, nullptr), expected, 1e-12 * expected);
+  // The gradient is continuous across pi: on both sides it pushes the flap back open.
+  VectorXd before = VectorXd::Zero(12), after = VectorXd::Zero(12);
+  term.evaluate(folded(0.99 * std::numbers::pi), &before, nullptr);
+  term.evaluate(folded(1.01 * std::numbers::pi), &after, nullptr);
+  const auto rate = [&](double angle, const VectorXd& g) {  // dE/d(angle) through node 3
+    return g.segment<3>(9).dot(Vec3(0.0, std::sin(angle), std::cos(angle)));
+  };
+  const double rate_before = rate(0.99 * std::numbers::pi, before);
+  const double rate_after = rate(1.01 * std::numbers::pi, after);
+  EXPECT_NEAR(rate_before, 2.0 * k * 0.99 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(rate_after, 2.0 * k * 1.01 * std::numbers::pi, 1e-9);
+  // Without the history (a fresh term) the same state reads as a fold of -0.95 pi.
+  const BendingTerm fresh(mesh, {0, 1}, 0.4, 0.6, 0.5);
+  EXPECT_NEAR(fresh.hinge_angle_changes(beyond)[0], -sign * 0.95 * std::numbers::pi, 1e-12);
+}
+
 TEST(BendingInput, RejectsBadParametersAndMeshes) {
   const Mesh mesh = rectangle_quad_mesh(2, 2, 1, 1);
   const auto all = all_shells(mesh);

@@ -125,14 +125,14 @@ TEST_F(MeasuredValveTest, ProducesAValidValve) {
                            "commissural_posteromedial"})
     segments.push_back(mesh.shell_sets.at(name));
   EXPECT_TRUE(test::partitions(segments, mesh.shell_sets.at("leaflets")));
-  // Heights as parametrized: A2 19 mm at the anterior midpoint's column.
+  // Heights as parametrized: A2 (default 21 mm) at the anterior midpoint's column.
   const int column = valve().landmarks.anterior_midpoint;
   double height = 0.0;
   for (int j = 0; j < valve().radial_divisions; ++j)
     height += (mesh.nodes[valve().leaflet_node(column, j + 1)] -
                mesh.nodes[valve().leaflet_node(column, j)])
                   .norm();
-  EXPECT_NEAR(height, 19.0, 0.05);
+  EXPECT_NEAR(height, MitralValveParameters{}.anterior_height, 0.05);
 }
 
 TEST_F(MeasuredValveTest, PapillaryTipsAreTheClusterMeans) {

@@ -22,11 +22,27 @@ using test::partitions;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
+/// The geometry these tests check in detail: the first defaults (sine-arch profiles,
+/// anterior 19 / P2 11.5 / P1,P3 10 / commissures 7.5 mm, 5 mm slack), given explicitly so
+/// that the expected numbers below stay derivable by hand. The closing defaults are
+/// checked in DefaultsAreTheClosingValve.
+MitralValveParameters sine_arch_parameters() {
+  MitralValveParameters p;
+  p.anterior_height = 19.0;
+  p.posterior_height = 11.5;
+  p.posterior_side_scallop_height = 10.0;
+  p.commissural_height = 7.5;
+  p.anterior_profile_exponent = 1.0;
+  p.scallop_profile_exponent = 1.0;
+  p.chord_slack = 5.0;
+  return p;
+}
+
 class NormalValveTest : public ::testing::Test {
  protected:
-  /// The default valve, generated once for the suite.
+  /// The sine-arch valve, generated once for the suite.
   static const ValveModel& valve() {
-    static const ValveModel shared = builtin_valve("builtin:normal", {});
+    static const ValveModel shared = builtin_valve("builtin:normal", sine_arch_parameters());
     return shared;
   }
   const Mesh& mesh() const { return valve().mesh; }
@@ -42,7 +58,6 @@ class NormalValveTest : public ::testing::Test {
 };
 
 TEST_F(NormalValveTest, AnnulusDimensionsMatchTheParameters) {
-  const MitralValveParameters parameters;
   const ValveLandmarks& landmarks = valve().landmarks;
   double low_z = infinity, high_z = -infinity, perimeter = 0.0;
   const int n = static_cast<int>(landmarks.annulus_loop.size());
@@ -372,7 +387,7 @@ TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   EXPECT_EQ(valve.mesh.springs.size(), 44u);
   EXPECT_EQ(valve.leaflet_node(-1, 3), 3 * 100 + 99);
   EXPECT_EQ(valve.leaflet_shell(100, 2), 200);
-  MitralValveParameters coarse;
+  MitralValveParameters coarse = sine_arch_parameters();
   coarse.mesh_size = 2.0;
   const ValveModel coarse_valve = builtin_valve("builtin:normal", coarse);
   EXPECT_EQ(coarse_valve.circumferential_divisions, 50);
@@ -383,6 +398,14 @@ TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   const ValveModel fixed_valve = builtin_valve("builtin:normal", fixed);
   EXPECT_EQ(fixed_valve.mesh.shells.size(), 64u * 8u);
   EXPECT_EQ(test::surface_topology(fixed_valve.mesh).boundary_loops.size(), 2u);
+}
+
+// The first defaults are the sine-arch valve the suite above checks.
+TEST(MitralValveGenerator, DefaultsAreTheSineArchValve) {
+  const MitralValveParameters defaults, sine_arch = sine_arch_parameters();
+  EXPECT_EQ(builtin_valve("builtin:normal", defaults).mesh.nodes,
+            builtin_valve("builtin:normal", sine_arch).mesh.nodes);
+  EXPECT_DOUBLE_EQ(defaults.chord_slack, sine_arch.chord_slack);
 }
 
 TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {

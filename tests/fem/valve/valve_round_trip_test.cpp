@@ -117,7 +117,7 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   has("<primary>leaflets</primary>");
   has("<secondary>leaflets</secondary>");
   has("<discrete_material id=\"1\" name=\"basal_P1\" type=\"nonlinear spring\">");
-  has("<pt>5,0</pt>");
+  has("<pt>5,0</pt>");  // the slack (5 mm), then f_s = 0.06 N/mm
   has("<pt>6,0.06</pt>");
   has("<discrete dmat=\"1\" discrete_set=\"basal_P1\"/>");
   has("<load_controller id=\"1\" name=\"ramp\" type=\"loadcurve\">");

@@ -39,7 +39,7 @@ double annulus_perimeter(const ValveModel& valve) {
   return length;
 }
 
-TEST(ValveVariants, ProlapseDiffersOnlyInP2ChordStiffness) {
+TEST(ValveVariants, ProlapseDiffersOnlyInItsWeakenedAndElongatedP2Chords) {
   const ValveModel normal = builtin_valve("builtin:normal", {});
   const ValveModel prolapse = builtin_valve("builtin:prolapse", {});
   EXPECT_EQ(prolapse.name, "builtin:prolapse");
@@ -51,7 +51,13 @@ TEST(ValveVariants, ProlapseDiffersOnlyInP2ChordStiffness) {
   ASSERT_EQ(prolapse.mesh.shells.size(), normal.mesh.shells.size());
   for (size_t e = 0; e < normal.mesh.shells.size(); ++e)
     EXPECT_EQ(prolapse.mesh.shells[e].nodes, normal.mesh.shells[e].nodes);
-  EXPECT_EQ(prolapse.chord_slack, normal.chord_slack);
+  ASSERT_EQ(prolapse.chord_slack.size(), normal.chord_slack.size());
+  for (const auto& [group, slack] : normal.chord_slack) {
+    const bool p2 = group == "marginal_P2" || group == "basal_P2";
+    EXPECT_EQ(prolapse.chord_slack.at(group), p2 ? MitralValveParameters{}.prolapse_chord_slack
+                                                 : slack)
+        << group;
+  }
   ASSERT_EQ(prolapse.chord_stiffness.size(), normal.chord_stiffness.size());
   int weakened = 0;
   for (const auto& [group, stiffness] : normal.chord_stiffness) {
