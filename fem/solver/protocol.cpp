@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "fem/solver/model_problem.hpp"
 #include "fem/terms/inertia_term.hpp"
@@ -107,25 +105,6 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
       const double trial_merit = damped.evaluate(candidate, &trial_residual, &trial_tangent);
       const double trial_norm = trial_residual.norm();
       const bool admissible = std::isfinite(trial_merit) && trial_residual.allFinite();
-      if (std::getenv("VP_PTC_TRACE"))
-        std::fprintf(stderr, "ptc t %.4f step %d |r| %.3e -> %.3e factor %.3e alpha %.3e shift %g %s\n",
-                     t, step, norm, trial_norm, factor, alpha, factor_report.shift,
-                     admissible ? "" : "INADMISSIBLE");
-      if (std::getenv("VP_PTC_TRACE") && admissible && trial_norm > max_growth * norm) {
-        const VectorXd xa = model.full_state(trial, t), xb = model.full_state(candidate, t);
-        for (const auto& entry : model.terms()) {
-          if (!entry.active) continue;
-          VectorXd ga = VectorXd::Zero(xa.size()), gb = VectorXd::Zero(xb.size());
-          entry.term->evaluate(xa, &ga, nullptr);
-          entry.term->evaluate(xb, &gb, nullptr);
-          VectorXd d = (gb - ga) * model.term_weight(entry, t);
-          Eigen::Index worst = 0;
-          d.cwiseAbs().maxCoeff(&worst);
-          std::fprintf(stderr, "   term %s |dg| %.3e worst dof %ld (%.3e) |dx| %.3e\n",
-                       std::string(entry.term->name()).c_str(), d.norm(), (long)worst, d[worst],
-                       (xb - xa).norm());
-        }
-      }
       if (admissible && trial_norm <= max_growth * norm) {
         const double ratio = trial_norm / norm;
         const double next =
