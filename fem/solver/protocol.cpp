@@ -13,9 +13,8 @@ namespace {
 // Newton on the static problem at time t from *y, with the tolerance relative to the
 // forces in balance at the start.
 NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& options,
-                          LinearSolver* linear_solver, VectorXd* y, int max_iterations = 0) {
+                          LinearSolver* linear_solver, VectorXd* y) {
   NewtonOptions newton = options.newton;
-  if (max_iterations > 0) newton.max_iterations = std::min(newton.max_iterations, max_iterations);
   const double scale = problem.force_scale(*y);
   newton.residual_tolerance =
       std::max(options.absolute_tolerance, options.relative_tolerance * scale);
@@ -107,8 +106,8 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
       const bool admissible = std::isfinite(trial_merit) && trial_residual.allFinite();
       if (admissible && trial_norm <= max_growth * norm) {
         const double ratio = trial_norm / norm;
-        const double next =
-            std::clamp(factor * (ratio < 1.0 ? std::min(ratio, 0.5) : ratio), min_factor, max_factor);
+        const double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
+        const double next = std::clamp(factor * change, min_factor, max_factor);
         add_damping(&trial_tangent, next - factor);
         factor = next;
         tangent.swap(trial_tangent);
@@ -132,9 +131,11 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
       report.message = "pseudo-transient step rejected at the largest damping";
       return report;
     }
-    factor = std::min(max_factor, 4.0 * factor);
+    // The tangent at the iterate is kept; only its damping diagonal grows.
+    const double next = std::min(max_factor, 4.0 * factor);
+    add_damping(&tangent, next - factor);
+    factor = next;
     set_damping(factor);
-    damped.evaluate(trial, nullptr, &tangent);
   }
 }
 

@@ -120,12 +120,6 @@ TEST(Protocol, PseudoInertiaLeavesTheEquilibriumUnchanged) {
   EXPECT_LT((a.positions.back() - b.positions.back()).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
-}  // namespace
-}  // namespace valveplan::fem
-
-namespace valveplan::fem {
-namespace {
-
 // Pseudo-transient continuation: the whole inflation in one increment with no cut-backs
 // allowed must reach the equilibrium plain Newton reaches through small increments (judged
 // on the static residual alone). Plain Newton also manages this disc in one increment (8

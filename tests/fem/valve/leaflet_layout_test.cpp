@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "fem/core/check.hpp"
+#include "tests/support/sine_arch_valve.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -13,19 +14,8 @@ namespace {
 // Anterior arc 40 mm, posterior 60 mm, default parameters (commissural width 8 mm).
 class LeafletLayoutTest : public ::testing::Test {
  protected:
-  /// Sine-arch profiles with the first defaults' heights, so the expectations below are
-  /// derivable by hand (the closing defaults only change these numbers).
-  static MitralValveParameters sine_arch() {
-    MitralValveParameters p;
-    p.anterior_height = 19.0;
-    p.posterior_height = 11.5;
-    p.posterior_side_scallop_height = 10.0;
-    p.commissural_height = 7.5;
-    p.anterior_profile_exponent = 1.0;
-    p.scallop_profile_exponent = 1.0;
-    return p;
-  }
-  MitralValveParameters parameters = sine_arch();
+  /// The sine-arch valve's parameters, so the expectations below are derivable by hand.
+  MitralValveParameters parameters = test::sine_arch_parameters();
   LeafletLayout layout{40.0, 60.0, parameters};
 };
 

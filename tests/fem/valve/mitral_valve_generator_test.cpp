@@ -14,6 +14,7 @@
 
 #include "fem/core/check.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
+#include "tests/support/sine_arch_valve.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -22,25 +23,11 @@ using test::partitions;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-/// The geometry these tests check in detail: the first defaults (sine-arch profiles,
-/// anterior 19 / P2 11.5 / P1,P3 10 / commissures 7.5 mm, 5 mm slack), given explicitly so
-/// that the expected numbers below stay derivable by hand. The closing defaults are
-/// checked in DefaultsAreTheClosingValve.
-MitralValveParameters sine_arch_parameters() {
-  MitralValveParameters p;
-  p.anterior_height = 19.0;
-  p.posterior_height = 11.5;
-  p.posterior_side_scallop_height = 10.0;
-  p.commissural_height = 7.5;
-  p.anterior_profile_exponent = 1.0;
-  p.scallop_profile_exponent = 1.0;
-  p.chord_slack = 5.0;
-  return p;
-}
+using test::sine_arch_parameters;
 
 class NormalValveTest : public ::testing::Test {
  protected:
-  /// The sine-arch valve, generated once for the suite.
+  /// The sine-arch valve (tests/support/sine_arch_valve.hpp), generated once for the suite.
   static const ValveModel& valve() {
     static const ValveModel shared = builtin_valve("builtin:normal", sine_arch_parameters());
     return shared;
