@@ -85,12 +85,16 @@ std::vector<std::string> add_chordae(const LeafletGrid& grid, const LeafletLayou
   const double perimeter = layout.perimeter();
   ChordCollector chords(tip_anterolateral, tip_posteromedial);
 
-  // Marginal chords to every k-th free-edge node.
-  const int every =
-      std::max(1, static_cast<int>(std::lround(parameters.marginal_chord_spacing * n / perimeter)));
-  for (int i = 0; i < n; i += every)
-    chords.add("marginal_" + segment_suffix(layout.region(grid.arc[i])),
-               layout.anterolateral_side(grid.arc[i]), grid.node(i, m));
+  // Marginal chords at equal arc steps along the free edge, each to the nearest free-edge
+  // node: the count depends on the spacing and the perimeter only, not on the mesh.
+  const int marginal = std::max(
+      1, static_cast<int>(std::lround(perimeter / parameters.marginal_chord_spacing)));
+  for (int k = 0; k < marginal; ++k) {
+    const double arc = grid.arc[0] + k * perimeter / marginal;
+    const int column = grid.nearest_column(arc, perimeter);
+    chords.add("marginal_" + segment_suffix(layout.region(grid.arc[column])),
+               layout.anterolateral_side(grid.arc[column]), grid.node(column, m));
+  }
 
   // Strut chords into the anterior leaflet belly, mirrored about the middle of A2.
   const auto anterior_start = layout.interval(LeafletRegion::A3).first;

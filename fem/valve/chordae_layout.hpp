@@ -4,9 +4,10 @@
 //
 // Kinds, each papillary muscle serving the half of the valve on its side
 // (LeafletLayout::anterolateral_side):
-//  - marginal: to every k-th free-edge node (k = max(1, round(marginal_chord_spacing /
-//    mean annulus node spacing)), nodes i = 0, k, 2k, ... from the posteromedial
-//    commissure); groups "marginal_A1" ... "marginal_P3" and "marginal_commissural" by the
+//  - marginal: N = max(1, round(perimeter / marginal_chord_spacing)) chords at equal arc
+//    steps from the first grid column (the posteromedial commissure), each to the free-edge
+//    node of the nearest column, so N does not change with the mesh; groups "marginal_A1"
+//    ... "marginal_P3" and "marginal_commissural" by the
 //    segment of the node;
 //  - strut: strut_chords_per_side per muscle into the anterior leaflet belly at
 //    strut_height_fraction of the height, spread over 25-45 % (posteromedial side) and

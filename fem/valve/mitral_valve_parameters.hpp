@@ -93,7 +93,7 @@ struct MitralValveParameters {
 
   // --- Chordae (chordae_layout.hpp) ---
   /// Spacing of marginal chord insertions, measured along the annulus above them [mm]
-  /// (rounded to every k-th free-edge node). Default 2.5.
+  /// (N = round(perimeter / spacing) chords at equal arc steps). Default 2.5.
   double marginal_chord_spacing = 2.5;
   /// Strut chords per papillary muscle into the anterior leaflet belly [-]. Default 2.
   int strut_chords_per_side = 2;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -371,7 +372,7 @@ TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   EXPECT_EQ(valve.radial_divisions, 19);            // ceil(19 mm / 1 mm)
   EXPECT_EQ(valve.mesh.shells.size(), 1900u);
   EXPECT_EQ(valve.mesh.node_count(), 100 * 20 + 2);
-  EXPECT_EQ(valve.mesh.springs.size(), 44u);
+  EXPECT_EQ(valve.mesh.springs.size(), 50u);  // 40 marginal (99.8 mm / 2.5 mm), 4 strut, 6 basal
   EXPECT_EQ(valve.leaflet_node(-1, 3), 3 * 100 + 99);
   EXPECT_EQ(valve.leaflet_shell(100, 2), 200);
   MitralValveParameters coarse = sine_arch_parameters();
@@ -385,6 +386,30 @@ TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   const ValveModel fixed_valve = builtin_valve("builtin:normal", fixed);
   EXPECT_EQ(fixed_valve.mesh.shells.size(), 64u * 8u);
   EXPECT_EQ(test::surface_topology(fixed_valve.mesh).boundary_loops.size(), 2u);
+}
+
+// The marginal chords are a property of the valve, not of the mesh: the same count at
+// every resolution, inserted at nearly the same places along the free edge.
+TEST(MitralValveGenerator, MarginalChordsDoNotChangeWithTheMesh) {
+  auto marginal_insertions = [](double mesh_size) {
+    MitralValveParameters parameters = sine_arch_parameters();
+    parameters.mesh_size = mesh_size;
+    const ValveModel valve = builtin_valve("builtin:normal", parameters);
+    std::vector<Vec3> points;
+    for (const auto& [name, chords] : valve.mesh.spring_sets)
+      if (name.starts_with("marginal_"))
+        for (const int c : chords) points.push_back(valve.mesh.nodes[valve.mesh.springs[c][1]]);
+    return points;
+  };
+  const std::vector<Vec3> coarse = marginal_insertions(1.0), fine = marginal_insertions(0.6);
+  ASSERT_EQ(coarse.size(), 40u);
+  ASSERT_EQ(fine.size(), coarse.size());
+  // Each coarse insertion has a fine one within a coarse element (snapping to columns).
+  for (const Vec3& point : coarse) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& other : fine) nearest = std::min(nearest, (other - point).norm());
+    EXPECT_LT(nearest, 1.0);
+  }
 }
 
 // The first defaults are the sine-arch valve the suite above checks.
