@@ -4,13 +4,14 @@
 // struct; every member gives its unit and default, and validate() rejects out-of-range
 // values with a ConfigError naming the key ("generator.<member>").
 //
-// The defaults describe a normal adult valve near the lower end of the usual ranges:
-// anteroposterior 28 mm, intercommissural 34 mm, saddle height 12 % of the intercommissural
-// width, anterior leaflet 19 mm high, P2 11.5 mm, commissures 7.5 mm, ~1 mm elements.
-// NOTE (issue 3, open): with these defaults and DESIGN §2's 5 mm chord slack the closed
-// valve leaks (ROA 1.1 cm^2: the leaflets dome into the atrium, leaving a central gap).
-// Measured alternatives are in the README ("Valve closure"); none is the default yet
-// because none makes normal close AND prolapse leak.
+// The defaults describe a normal adult valve: anteroposterior 28 mm, intercommissural
+// 34 mm, saddle height 12 % of the intercommissural width, anterior leaflet 21 mm high,
+// P2 12.5 mm, P1/P3 11 mm, commissures 9 mm, broad leaflet profiles, ~1 mm elements.
+// Chord slack: 0 on this generator's open reference, not DESIGN §2's 5 mm (the paper's
+// value for its image-derived valve after its iterative chord tuning). Here the free
+// edges travel only ~3 mm away from the tips on closing, so with 5 mm the normal valve
+// domes into the atrium and leaks (ROA 1.1 cm^2); the README ("Valve closure") has the
+// runs that led to these defaults.
 // The frame the dimensions refer to is described in valve_landmarks.hpp.
 #pragma once
 
@@ -38,17 +39,18 @@ struct MitralValveParameters {
   double dilation_percent = 20.0;
 
   // --- Leaflets (leaflet_layout.hpp) ---
-  /// Anterior leaflet height at its middle (A2), along the leaflet [mm]. Default 19.
-  double anterior_height = 19.0;
-  /// Posterior leaflet height at the middle scallop P2 [mm]. Default 11.5.
-  double posterior_height = 11.5;
-  /// Height of the lateral posterior scallops P1 and P3 at their middles [mm]. Default 10.
-  double posterior_side_scallop_height = 10.0;
-  /// Height of each commissural leaflet at its commissure [mm]. Default 7.5.
-  double commissural_height = 7.5;
+  /// Anterior leaflet height at its middle (A2), along the leaflet [mm]. Default 21.
+  double anterior_height = 21.0;
+  /// Posterior leaflet height at the middle scallop P2 [mm]. Default 12.5.
+  double posterior_height = 12.5;
+  /// Height of the lateral posterior scallops P1 and P3 at their middles [mm]. Default 11.
+  double posterior_side_scallop_height = 11.0;
+  /// Height of each commissural leaflet at its commissure [mm]. Default 9.
+  double commissural_height = 9.0;
   /// Height at the indentations between neighbouring scallops and leaflets (P1/P2, P2/P3,
-  /// commissural/P1, commissural/anterior, ...) [mm]: the free edge dips to it. Default 6.
-  double indentation_height = 6.0;
+  /// commissural/P1, commissural/anterior, ...) [mm]: the free edge dips to it. Default 7
+  /// (at 6 the closed normal valve keeps a 0.03 cm^2 gap at the P1/P2 cleft).
+  double indentation_height = 7.0;
   /// Annulus arc length of each commissural leaflet, centred on its commissure [mm].
   /// Default 8.
   double commissural_width = 8.0;
@@ -56,14 +58,14 @@ struct MitralValveParameters {
   /// rest equally. Default 0.4.
   double p2_width_fraction = 0.4;
   /// Exponent q of the anterior leaflet's profile h = v + (peak - v) sin(pi u)^q [-].
-  /// q = 1 (a sine arch) puts ~12.5 mm at the middles of A1 and A3 for the defaults; q < 1
-  /// gives a broader dome but indentations with vertical tangents, where the free-edge
-  /// elements get long and skewed (q = 0.5: edges up to 3.7 mm, angles down to 14 deg).
-  /// Default 1. (q = 0.5 closed the gaps between A1/A3 and P1/P3 in the closure runs.)
-  double anterior_profile_exponent = 1.0;
+  /// q = 1 (a sine arch) leaves A1 and A3 low (~12.5 mm for a 19 mm A2) and the valve
+  /// gaps between A1/A3 and P1/P3 on closing; q < 1 gives a broader dome but indentations
+  /// with vertical tangents, where the free-edge elements get long and skewed (q = 0.5:
+  /// edges up to ~4 mm, angles down to ~12 deg at the default mesh). Default 0.5.
+  double anterior_profile_exponent = 0.5;
   /// Exponent q of the posterior scallops' and commissural leaflets' profiles [-]
-  /// (q < 1 sharpens the clefts, as above). Default 1.
-  double scallop_profile_exponent = 1.0;
+  /// (q < 1 broadens them and sharpens the clefts, as above). Default 0.6.
+  double scallop_profile_exponent = 0.6;
   /// Opening angle of the open (mid-diastolic) reference shape: angle between each leaflet
   /// generator line and the valve axis, the leaflets leaning inward [deg]. 0 = a vertical
   /// curtain, larger = a flatter funnel. Default 20.
@@ -108,15 +110,17 @@ struct MitralValveParameters {
   /// Chord stiffness of the P2 groups in builtin:prolapse [N/mm]. Default 0.03.
   double prolapse_chord_stiffness = 0.03;
   /// Chord slack delta [mm], applied by the tension-only spring law on top of the
-  /// reference length. Default 5 (DESIGN.md §2). On this generator's open reference the
-  /// free edges travel only ~2-4 mm away from the tips on closing, so 5 mm of slack lets
-  /// them rise to the annular plane (the normal valve leaks; 0.5 mm with taller, broader
-  /// leaflets closed it, README).
-  double chord_slack = 5.0;
-  /// Chord slack of the P2 groups in builtin:prolapse [mm] (elongated P2 chords, with
-  /// prolapse_chord_stiffness the weakened ones). Default 5 (DESIGN.md §2's delta, so with
-  /// the default chord_slack only the stiffness differs).
-  double prolapse_chord_slack = 5.0;
+  /// reference length. Default 0: the chords are just taut in the open reference. DESIGN
+  /// §2's 5 mm belongs to the paper's valve and reference; on this generator's open
+  /// reference the free edges travel only ~3 mm away from the tips on closing, so 5 mm lets
+  /// them rise to the annular plane and the normal valve leaks (README, "Valve closure").
+  /// The chord calibration (DESIGN §7) is the tool to set it per valve.
+  double chord_slack = 0.0;
+  /// Chord slack of the P2 groups in builtin:prolapse [mm]: elongated P2 chords, with
+  /// prolapse_chord_stiffness the weakened ones. Default 10, chosen (like
+  /// dilation_percent) so the prolapse valve leaks: weakened to 30 mN/mm alone, or
+  /// elongated by 5 mm, P2 billows but the long anterior leaflet still covers it (README).
+  double prolapse_chord_slack = 10.0;
 
   /// Throws ConfigError("generator.<member>", allowed range) for the first bad value.
   void validate() const;

@@ -8,7 +8,8 @@
 namespace valveplan::test {
 
 /// Anterior 19 / P2 11.5 / P1, P3 10 / commissures 7.5 mm, profile exponents 1 (sine
-/// arches), chord slack 5 mm; every other parameter at its default.
+/// arches), indentations 6 mm, chord slack 5 mm (P2 of the prolapse variant too); every
+/// other parameter at its default.
 fem::MitralValveParameters sine_arch_parameters();
 
 }  // namespace valveplan::test

@@ -369,9 +369,9 @@ TEST_F(NormalValveTest, ClosingLengthensTheMarginalChords) {
 TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   const ValveModel valve = builtin_valve("builtin:normal", {});
   EXPECT_EQ(valve.circumferential_divisions, 100);  // round(99.8 mm / 1 mm)
-  EXPECT_EQ(valve.radial_divisions, 19);            // ceil(19 mm / 1 mm)
-  EXPECT_EQ(valve.mesh.shells.size(), 1900u);
-  EXPECT_EQ(valve.mesh.node_count(), 100 * 20 + 2);
+  EXPECT_EQ(valve.radial_divisions, 21);            // ceil(21 mm / 1 mm)
+  EXPECT_EQ(valve.mesh.shells.size(), 2100u);
+  EXPECT_EQ(valve.mesh.node_count(), 100 * 22 + 2);
   EXPECT_EQ(valve.mesh.springs.size(), 50u);  // 40 marginal (99.8 mm / 2.5 mm), 4 strut, 6 basal
   EXPECT_EQ(valve.leaflet_node(-1, 3), 3 * 100 + 99);
   EXPECT_EQ(valve.leaflet_shell(100, 2), 200);
@@ -412,13 +412,7 @@ TEST(MitralValveGenerator, MarginalChordsDoNotChangeWithTheMesh) {
   }
 }
 
-// The first defaults are the sine-arch valve the suite above checks.
-TEST(MitralValveGenerator, DefaultsAreTheSineArchValve) {
-  const MitralValveParameters defaults, sine_arch = sine_arch_parameters();
-  EXPECT_EQ(builtin_valve("builtin:normal", defaults).mesh.nodes,
-            builtin_valve("builtin:normal", sine_arch).mesh.nodes);
-  EXPECT_DOUBLE_EQ(defaults.chord_slack, sine_arch.chord_slack);
-}
+
 
 TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   auto key_of = [](const MitralValveParameters& parameters) -> std::string {
@@ -433,7 +427,7 @@ TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   parameters.anterior_height = -1.0;
   EXPECT_EQ(key_of(parameters), "generator.anterior_height");
   parameters = {};
-  parameters.indentation_height = 8.0;  // above the commissural height 7.5
+  parameters.indentation_height = parameters.commissural_height + 0.5;
   EXPECT_EQ(key_of(parameters), "generator.commissural_height");
   parameters = {};
   parameters.circumferential_divisions = 10;

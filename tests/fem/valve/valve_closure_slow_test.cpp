@@ -1,6 +1,6 @@
 // Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
-// built-in prolapse and dilated valves, at the default mesh, converge to a closed
-// equilibrium at 100 mmHg and leak (ROA above the paper's severity threshold / 0.2 cm^2);
+// built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
+// 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium and leak (ROA above the paper's severity threshold / 0.2 cm^2);
 // P2 billows above the annular plane; no leaflet passes through another (every contact
 // pair stays apart); and the same valve written as .feb, .inp and .vtk and read back
 // is in equilibrium at that state with the same metrics within 1 %. Slow: minutes.
@@ -127,6 +127,20 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
     EXPECT_NEAR(again.s1_p95_kpa, m.s1_p95_kpa, 0.01 * m.s1_p95_kpa) << extension;
   }
   std::filesystem::remove_all(folder);
+}
+
+TEST(ValveClosureSlow, NormalValveCloses) {
+  const Closure c = close_valve("builtin:normal");
+  ASSERT_TRUE(c.result.converged) << c.result.message;
+  const ClinicalMetrics& m = c.result.metrics.back();
+  const VectorXd& x = c.result.positions.back();
+  std::printf("normal: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
+              "above the annular plane, %d Newton iterations\n",
+              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
+              highest_above_annulus(c, x, "P2"), c.result.newton_iterations);
+  EXPECT_LT(m.roa.area_cm2, 0.05);
+  EXPECT_GT(m.contact.area_cm2, 0.5);
+  EXPECT_GT(closest_pair(c, x), 0.05);  // no leaflet passes through another
 }
 
 TEST(ValveClosureSlow, DilatedValveLeaks) {

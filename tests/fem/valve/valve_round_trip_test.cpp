@@ -63,8 +63,12 @@ TEST_P(ValveRoundTrip, GeneratedValveWithoutSideFileKeepsMeshAndAnnulus) {
   const std::filesystem::path mesh = file("valve");
   write(normal_valve(), mesh);
   const ValveModel read = read_valve(mesh, std::nullopt);
-  // The chord defaults are the generator's, so only the frame is the mesh's own.
-  test::expect_same_valve(read, normal_valve(), 1e-9, 0.05);
+  // Only the frame is the mesh's own, and the chords: without a law in the file they get
+  // DESIGN §2's 5 mm slack (valve_import.hpp), not the generator's default.
+  ValveModel expected = normal_valve();
+  for (auto& [group, slack] : expected.chord_slack) slack = 5.0;
+  if (GetParam() == ".feb") expected.chord_slack = normal_valve().chord_slack;  // has laws
+  test::expect_same_valve(read, expected, 1e-9, 0.05);
   EXPECT_EQ(read.landmarks.annulus_loop, normal_valve().landmarks.annulus_loop);
 }
 
@@ -117,8 +121,8 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   has("<primary>leaflets</primary>");
   has("<secondary>leaflets</secondary>");
   has("<discrete_material id=\"1\" name=\"basal_P1\" type=\"nonlinear spring\">");
-  has("<pt>5,0</pt>");  // the slack (5 mm), then f_s = 0.06 N/mm
-  has("<pt>6,0.06</pt>");
+  has("<pt>0,0</pt>");  // the slack (0 mm by default), then f_s = 0.06 N/mm
+  has("<pt>1,0.06</pt>");
   has("<discrete dmat=\"1\" discrete_set=\"basal_P1\"/>");
   has("<load_controller id=\"1\" name=\"ramp\" type=\"loadcurve\">");
   has("<DiscreteSet name=\"chordae\">");

@@ -45,7 +45,9 @@ TEST(ValveScenario, TheValveLineAloneGivesTheDefaultClosure) {
   for (const SpringSpec& spring : s.springs) {
     EXPECT_EQ(spring.law, "tension-only");
     const bool p2 = spring.spring_set == "marginal_P2" || spring.spring_set == "basal_P2";
-    EXPECT_DOUBLE_EQ(spring.slack, 5.0) << spring.spring_set;
+    const MitralValveParameters defaults;
+    EXPECT_DOUBLE_EQ(spring.slack, p2 ? defaults.prolapse_chord_slack : defaults.chord_slack)
+        << spring.spring_set;
     EXPECT_DOUBLE_EQ(spring.stiffness, p2 ? 0.03 : 0.06) << spring.spring_set;
     for (int chord : valve.mesh.spring_sets.at(spring.spring_set))
       EXPECT_TRUE(covered.insert(chord).second) << "chord " << chord << " twice";
