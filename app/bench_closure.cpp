@@ -18,6 +18,8 @@
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/io/vtk_writer.hpp"
+#include "fem/metrics/contact_area_map.hpp"
+#include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
 
@@ -121,6 +123,20 @@ int main(int argc, char** argv) {
                                         .to_local(x.segment<3>(3 * valve.mesh.shells[e].nodes[k]))
                                         .z());
     std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
+    // CA with a pressure threshold: how much of it is the force law's tail (the pressed
+    // zone versus points 0.3-0.5 mm from a partner), for judging its mesh convergence.
+    ModelBuild build = build_model(scenario, valve.mesh);
+    if (build.contact) {
+      build.model->update_state(x);
+      std::printf("    CA with contact pressure above");
+      for (const double kpa : {0.1, 1.0, 6.666}) {
+        ContactAreaOptions options;
+        options.pressure_threshold = 1e-3 * kpa;
+        std::printf(" %.1f kPa: %.4f cm^2 |", kpa,
+                    contact_area_map(valve.mesh, *build.contact, x, options).area_cm2);
+      }
+      std::printf("\n");
+    }
   }
   if (!out.empty()) {
     std::filesystem::create_directories(out);

@@ -72,6 +72,7 @@ struct ContactSpec {
   double r_in = 0.2;      ///< R_in [mm]
   double r_out = 0.5;     ///< R_out [mm]
   double w_tol = 0.6;     ///< normal tolerance [-]
+  int quadrature = 0;     ///< contact Gauss points per direction on quads (0 = automatic, 2-4)
 };
 
 struct StepSpec {

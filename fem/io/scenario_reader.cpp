@@ -130,6 +130,12 @@ ContactSpec read_contact(const TomlTableReader& table) {
   }
   contact.w_tol = table.real_in(
       "w_tol", contact.w_tol, [](double v) { return v >= 0.0 && v <= 1.0; }, "in [0, 1]");
+  if (const std::optional<long long> order = table.integer("quadrature")) {
+    if (*order != 0 && (*order < 2 || *order > 4))
+      table.fail("quadrature", "value " + std::to_string(*order) +
+                                   " is out of range: 0 (automatic), 2, 3 or 4");
+    contact.quadrature = static_cast<int>(*order);
+  }
   return contact;
 }
 
@@ -454,7 +460,8 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   if (const toml::table* table = root.table("contact"))
     scenario.contact = read_contact(TomlTableReader(
         *table, "contact", file_name,
-        {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol"}));
+        {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol",
+         "quadrature"}));
 
   std::vector<const toml::table*> anchor_tables = root.tables("anchor");
   for (size_t i = 0; i < anchor_tables.size(); ++i)

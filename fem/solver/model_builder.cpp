@@ -105,6 +105,7 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
     parameters.r_in = c.r_in;
     parameters.r_out = c.r_out;
     parameters.w_tol = c.w_tol;
+    parameters.quadrature = c.quadrature;
     std::vector<std::vector<int>> surfaces;
     if (c.surfaces.empty()) surfaces.push_back(all_indices(mesh.shells.size()));
     for (const auto& name : c.surfaces) surfaces.push_back(mesh.shell_sets.at(name));

@@ -27,6 +27,8 @@ void ContactParameters::validate() const {
   require(std::isfinite(r_out) && r_out > r_in, "contact.r_out", "a finite distance > r_in [mm]",
           r_out);
   require(w_tol >= 0.0 && w_tol <= 1.0, "contact.w_tol", "in [0, 1]", w_tol);
+  require(quadrature == 0 || (quadrature >= 2 && quadrature <= 4), "contact.quadrature",
+          "0 (automatic), 2, 3 or 4", quadrature);
 }
 
 ContactPotential::ContactPotential(const ContactParameters& parameters) : parameters_(parameters) {

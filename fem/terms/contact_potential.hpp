@@ -45,6 +45,14 @@ struct ContactParameters {
   /// |d^ . n| >= w_tol against the unit normals of both Gauss points (FEBio compares against
   /// the primary point's normal; see ContactTerm for where the normals are taken).
   double w_tol = 0.6;
+  /// Gauss points per direction of the contact quadrature on quads [-]: 2, 3 or 4
+  /// (Gauss-Legendre n x n); triangles get the 3-point rule for 2 and the 6-point
+  /// (degree 4, Strang-Fix) rule for 3 and 4. 0 = per element from its size h (sqrt of
+  /// the reference area, of twice it for triangles): n = clamp(ceil(2 h / R_out), 2, 4),
+  /// so the points are at most ~R_out / 2 apart and the force law's range is resolved
+  /// (ContactTerm; on 1 mm elements the 2 x 2 rule gets the traction between parallel
+  /// sheets wrong by up to ~100 %). Default 0.
+  int quadrature = 0;
 
   /// Throws ConfigError naming the key ("contact.k_c", ...) and the allowed range.
   void validate() const;

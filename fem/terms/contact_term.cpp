@@ -29,14 +29,50 @@ struct RulePoint {
   double xi, eta, weight;
 };
 
-std::vector<RulePoint> gauss_rule(bool quad) {
+// `order` points per direction on quads (Gauss-Legendre, Abramowitz & Stegun 25.4.30);
+// triangles: the 3-point rule for order 2, the 6-point degree-4 rule (Strang & Fix 1973)
+// above it. The weights sum to the parent area (4, 1/2).
+std::vector<RulePoint> gauss_rule(bool quad, int order) {
   if (quad) {
-    const double g = 1.0 / std::sqrt(3.0);
-    return {{-g, -g, 1.0}, {g, -g, 1.0}, {g, g, 1.0}, {-g, g, 1.0}};
+    std::vector<std::pair<double, double>> line;  // (abscissa, weight) on [-1, 1]
+    if (order == 2) {
+      const double g = 1.0 / std::sqrt(3.0);
+      line = {{-g, 1.0}, {g, 1.0}};
+    } else if (order == 3) {
+      const double g = std::sqrt(0.6);
+      line = {{-g, 5.0 / 9.0}, {0.0, 8.0 / 9.0}, {g, 5.0 / 9.0}};
+    } else {
+      const double a = 0.339981043584856, b = 0.861136311594053;
+      const double wa = 0.652145154862546, wb = 0.347854845137454;
+      line = {{-b, wb}, {-a, wa}, {a, wa}, {b, wb}};
+    }
+    std::vector<RulePoint> rule;
+    for (const auto& [eta, w_eta] : line)
+      for (const auto& [xi, w_xi] : line) rule.push_back({xi, eta, w_xi * w_eta});
+    return rule;
   }
-  return {{1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0},
-          {2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0},
-          {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0}};
+  if (order == 2)
+    return {{1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0},
+            {2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0},
+            {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0}};
+  const double a = 0.445948490915965, wa = 0.5 * 0.223381589678011;
+  const double b = 0.091576213509771, wb = 0.5 * 0.109951743655322;
+  return {{a, a, wa},           {1.0 - 2.0 * a, a, wa}, {a, 1.0 - 2.0 * a, wa},
+          {b, b, wb},           {1.0 - 2.0 * b, b, wb}, {b, 1.0 - 2.0 * b, wb}};
+}
+
+// The rule's order for one element: the parameter, or from the element's size (see
+// ContactParameters::quadrature).
+int quadrature_order(const Mesh& mesh, const ShellElement& element,
+                     const ContactParameters& parameters) {
+  if (parameters.quadrature > 0) return parameters.quadrature;
+  const Vec3& a = mesh.nodes[element.nodes[0]];
+  const Vec3& b = mesh.nodes[element.nodes[1]];
+  const Vec3& c = mesh.nodes[element.nodes[2]];
+  double area = 0.5 * (b - a).cross(c - a).norm();
+  if (element.is_quad()) area += 0.5 * (c - a).cross(mesh.nodes[element.nodes[3]] - a).norm();
+  const double size = std::sqrt(element.is_quad() ? area : 2.0 * area);
+  return std::clamp(static_cast<int>(std::ceil(2.0 * size / parameters.r_out)), 2, 4);
 }
 
 void shape_at(bool quad, double xi, double eta, std::array<double, 4>* value,
@@ -104,7 +140,8 @@ ContactTerm::ContactTerm(const Mesh& mesh, const std::vector<std::vector<int>>& 
         const Vec3 edge = mesh.nodes[e.nodes[(a + 1) % e.node_count]] - mesh.nodes[e.nodes[a]];
         e.size = std::max(e.size, edge.norm());
       }
-      const std::vector<RulePoint> rule = gauss_rule(shell_element.is_quad());
+      const std::vector<RulePoint> rule =
+          gauss_rule(shell_element.is_quad(), quadrature_order(mesh, shell_element, parameters));
       e.first_point = static_cast<int>(shapes_.size());
       e.point_count = static_cast<int>(rule.size());
       const int element_index = static_cast<int>(elements_.size());

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "fem/core/check.hpp"
 #include "fem/terms/contact_term.hpp"
 
 namespace valveplan::fem {
@@ -132,6 +133,58 @@ TEST(ContactSheets, TriangleSheetsMatchTheFormulaToo) {
               100.0 * (t.nodal / expected - 1.0));
   EXPECT_NEAR(t.mean / expected, 1.0, 0.02);
   EXPECT_NEAR(t.nodal / expected, 1.0, 0.02);
+}
+
+// On 1 mm elements (the valves' default) the 2 x 2 rule samples the partner sheet at
+// ~0.5 mm, the force law's whole range R_out: the traction then depends on how the two
+// sheets' Gauss points line up. Higher contact quadrature resolves it.
+TEST(ContactSheets, CoarseElementsNeedAHigherQuadratureForTheTraction) {
+  const TwoSheets sheets(8, 8.0, false);  // element size 1 mm
+  std::vector<double> worst;
+  for (const int order : {2, 3, 4}) {
+    ContactParameters parameters;
+    parameters.w_tol = 0.0;
+    parameters.quadrature = order;
+    ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+    double largest = 0.0;
+    for (const Vec3& shift : {Vec3(0.0, 0.0, 0.0), Vec3(0.5, 0.0, 0.0), Vec3(0.3, 0.2, 0.0)}) {
+      const VectorXd x = sheets.state(0.3, shift);
+      term.update_state(x);
+      const double expected = term.potential().parallel_sheet_traction(0.3);
+      const CentralTraction t = central_traction(sheets, term, x, 1.5, 1.0, expected);
+      largest = std::max(largest, std::abs(t.mean / expected - 1.0));
+    }
+    std::printf("quadrature %d: mean traction of the central points off by up to %.2f %%\n",
+                order, 100.0 * largest);
+    worst.push_back(largest);
+  }
+  EXPECT_GT(worst[0], 0.05);
+  EXPECT_LT(worst[1], worst[0]);
+  EXPECT_LT(worst[2], worst[1]);
+}
+
+// Each rule integrates the reference area exactly, whatever the order.
+TEST(ContactSheets, QuadratureWeightsSumToTheArea) {
+  for (const bool triangles : {false, true}) {
+    const TwoSheets sheets(3, 6.0, triangles);
+    for (const int order : {2, 3, 4}) {
+      ContactParameters parameters;
+      parameters.quadrature = order;
+      const ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+      double area = 0.0;
+      for (const ContactGaussPoint& point : term.gauss_points()) area += point.weight;
+      EXPECT_NEAR(area, 2.0 * 36.0, 1e-12) << "order " << order << " triangles " << triangles;
+    }
+  }
+  // Automatic (0): from the element size h, n = clamp(ceil(2 h / R_out), 2, 4).
+  for (const auto& [cells, quad_points] : {std::pair{3, 16u}, std::pair{8, 9u}, std::pair{24, 4u}}) {
+    const TwoSheets sheets(cells, 6.0, false);  // h = 2, 0.75, 0.25 mm
+    const ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, ContactParameters{});
+    EXPECT_EQ(term.gauss_points().size(), 2u * cells * cells * quad_points) << cells;
+  }
+  ContactParameters bad;
+  bad.quadrature = 5;
+  EXPECT_THROW(bad.validate(), ConfigError);
 }
 
 TEST(ContactSheets, DefaultParametersHoldSystolicPressureAtPointThreeMillimetres) {

@@ -89,23 +89,28 @@ fem::VectorXd perturbed(const fem::ContactTerm& term, const fem::VectorXd& base,
   throw std::logic_error("contact_cases: no perturbation clear of the force-law kinks");
 }
 
-/// Two 2 x 2 sheets of edge 0.6 mm, built 3 mm apart (so the reference-distance rule
+/// Two `cells` x `cells` sheets (default 2) of edge 0.6 mm, built 3 mm apart (so the reference-distance rule
 /// admits them), evaluated with the upper sheet lowered to separations 0.2 mm (pairs on
-/// both sides of R_in) and 0.42 mm (pairs on both sides of R_out).
+/// both sides of R_in) and 0.42 mm (pairs on both sides of R_out); `quadrature` is the
+/// contact rule's order (ContactParameters::quadrature).
 TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upper_triangles,
-                         unsigned seed) {
+                         unsigned seed, int quadrature = 2, int cells = 2) {
   auto mesh = std::make_shared<fem::Mesh>();
-  const std::vector<int> lower = add_sheet(mesh.get(), 2, 0.6, 0.0, lower_triangles);
+  const std::vector<int> lower = add_sheet(mesh.get(), cells, 0.6, 0.0, lower_triangles);
   const int upper_first_node = mesh->node_count();
-  const std::vector<int> upper = add_sheet(mesh.get(), 2, 0.6, 3.0, upper_triangles);
+  const std::vector<int> upper = add_sheet(mesh.get(), cells, 0.6, 3.0, upper_triangles);
+  fem::ContactParameters parameters;
+  parameters.quadrature = quadrature;
   auto term = std::make_shared<fem::ContactTerm>(*mesh, std::vector<std::vector<int>>{lower, upper},
-                                                 false, fem::ContactParameters{});
+                                                 false, parameters);
   std::mt19937 rng(seed);
   TermCase c;
   c.name = name;
   c.term = term;
   const fem::ContactParameters& p = term->potential().parameters();
-  for (auto [separation, radius] : {std::pair{0.2, p.r_in}, std::pair{0.42, p.r_out}}) {
+  // One element per sheet has fewer pairs: sit a little inside R_in so some are.
+  const double near = cells == 1 ? 0.14 : 0.2;
+  for (auto [separation, radius] : {std::pair{near, p.r_in}, std::pair{0.42, p.r_out}}) {
     fem::VectorXd base = mesh->reference_positions();
     for (int node = upper_first_node; node < mesh->node_count(); ++node)
       base[3 * node + 2] = separation;
@@ -167,6 +172,10 @@ std::vector<TermCase> contact_term_cases() {
   cases.push_back(two_sheets_case("contact_two_sheets_quad", false, false, 11));
   cases.push_back(two_sheets_case("contact_two_sheets_tri", true, true, 12));
   cases.push_back(two_sheets_case("contact_two_sheets_quad_tri", false, true, 13));
+  // Higher contact quadrature (one element per sheet keeps the pairs few enough to find
+  // states clear of the force law's kinks).
+  cases.push_back(two_sheets_case("contact_two_sheets_quad_order3", false, false, 15, 3, 1));
+  cases.push_back(two_sheets_case("contact_two_sheets_tri_order3", true, true, 16, 3, 1));
   cases.push_back(folded_strip_case(14));
   return cases;
 }
