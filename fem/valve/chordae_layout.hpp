@@ -7,8 +7,7 @@
 //  - marginal: N = max(1, round(perimeter / marginal_chord_spacing)) chords at equal arc
 //    steps from the first grid column (the posteromedial commissure), each to the free-edge
 //    node of the nearest column, so N does not change with the mesh; groups "marginal_A1"
-//    ... "marginal_P3" and "marginal_commissural" by the
-//    segment of the node;
+//    ... "marginal_P3" and "marginal_commissural" by the segment of the node;
 //  - strut: strut_chords_per_side per muscle into the anterior leaflet belly at
 //    strut_height_fraction of the height, spread over 25-45 % (posteromedial side) and
 //    55-75 % (anterolateral side) of the anterior leaflet's annulus arc; group "strut";
