@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
-#include <tuple>
 
 #include "fem/core/check.hpp"
 #include "fem/terms/stencil_assembly.hpp"
@@ -287,11 +285,13 @@ std::vector<double> BendingTerm::hinge_angle_changes(const VectorXd& x) const {
 }
 
 void BendingTerm::update_state(const VectorXd& x) {
+  // hinge_angle_changes lists the hinges in this order.
+  const std::vector<double> changes = hinge_angle_changes(x);
+  std::size_t k = 0;
   const auto record = [&](auto* hinges) {
     for (auto& hinge : *hinges) {
-      constexpr int n = static_cast<int>(std::tuple_size_v<decltype(hinge.nodes)>);
-      const double theta = hinge_angles<n>(gather<n>(x, hinge.nodes), hinge.stencil).bending;
-      if (std::isfinite(theta)) hinge.rest.accepted_change = unwrapped_bending_change(theta, hinge.rest);
+      if (std::isfinite(changes[k])) hinge.rest.accepted_change = changes[k];
+      ++k;
     }
   };
   record(&triangle_pairs_);

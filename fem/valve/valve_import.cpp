@@ -351,9 +351,8 @@ void ValveImport::chord_groups(ValveModel* valve) {
     groups.push_back({"chordae_ungrouped", nullptr});
   }
 
-  // Chords the file gives no law for get DESIGN.md §2's f_s = 60 mN/mm and delta = 5 mm
-  // (the paper's values for its image-derived valves), whatever the generator's defaults.
-  constexpr double design_chord_slack = 5.0;
+  // Chords the file gives no law for get DESIGN.md §2's f_s = 60 mN/mm and delta
+  // (design_chord_slack), whatever the generator's defaults.
   const MitralValveParameters defaults;
   for (const Group& group : groups) {
     double stiffness = side_.chord_stiffness.value_or(defaults.chord_stiffness);

@@ -41,6 +41,10 @@
 
 namespace valveplan::fem {
 
+/// Slack delta of imported chords the file and side file give no law for [mm]: DESIGN.md
+/// §2's 5 mm, the paper's value for its image-derived valves (not the generator's default).
+inline constexpr double design_chord_slack = 5.0;
+
 /// Reads the mesh (read_mesh_source: any supported extension, degenerate-element checks)
 /// and the side file when given (read_valve_side_file), and builds the valve.
 /// Throws InputError naming the mesh file and the element or node (id and line) when the

@@ -185,12 +185,19 @@ TEST(BendingHinges, OneHingePerInteriorEdge) {
   EXPECT_EQ(BendingTerm(triangles, {0}, 0.4, 0.6, 0.5).hinge_count(), 0);
 }
 
-TEST(BendingHinges, AngleIsTheSignedFoldAngle) {
+/// Two flat triangles sharing the unit edge (0,0,0)-(1,0,0), apexes at y = +1 and -1
+/// (node 3 is the one the tests fold).
+Mesh unit_edge_hinge() {
   Mesh mesh;
   mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}};
   mesh.shells.resize(2);
   mesh.shells[0].nodes = {0, 1, 2, -1};
   mesh.shells[1].nodes = {1, 0, 3, -1};
+  return mesh;
+}
+
+TEST(BendingHinges, AngleIsTheSignedFoldAngle) {
+  const Mesh mesh = unit_edge_hinge();
   const BendingTerm term(mesh, {0, 1}, 0.4, 0.6, 0.5);
   const double fold = 0.7;  // rotate node 3 about the x axis (the shared edge)
   for (double sign : {1.0, -1.0}) {
@@ -215,11 +222,7 @@ TEST(BendingHinges, AngleIsTheSignedFoldAngle) {
 // wrapped angle would jump to -pi there and its moment would flip (the closure of a valve
 // stalled on such a fold: a 0.02 N jump in the residual for a 3e-4 mm move).
 TEST(BendingHinges, FoldPastPiIsUnwrappedAboutTheAcceptedState) {
-  Mesh mesh;
-  mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}};
-  mesh.shells.resize(2);
-  mesh.shells[0].nodes = {0, 1, 2, -1};
-  mesh.shells[1].nodes = {1, 0, 3, -1};
+  const Mesh mesh = unit_edge_hinge();
   BendingTerm term(mesh, {0, 1}, 0.4, 0.6, 0.5);
   const auto folded = [&](double angle) {
     VectorXd x = mesh.reference_positions();

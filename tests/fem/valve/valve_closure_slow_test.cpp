@@ -58,16 +58,23 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
   return highest;
 }
 
+/// Prints the closed valve's metrics (visible with ctest --verbose).
+void print_closure(const char* name, const Closure& c) {
+  const ClinicalMetrics& m = c.result.metrics.back();
+  std::printf("%s: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
+              "above the annular plane, %d Newton iterations\n",
+              name, m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
+              highest_above_annulus(c, c.result.positions.back(), "P2"),
+              c.result.newton_iterations);
+}
+
 TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
   const Closure c = close_valve("builtin:prolapse");
   ASSERT_TRUE(c.result.converged) << c.result.message;
   ASSERT_EQ(c.result.metrics.size(), 1u);
   const ClinicalMetrics& m = c.result.metrics.back();
   const VectorXd& x = c.result.positions.back();
-  std::printf("prolapse: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
-              "above the annular plane, %d Newton iterations\n",
-              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
-              highest_above_annulus(c, x, "P2"), c.result.newton_iterations);
+  print_closure("prolapse", c);
   EXPECT_GT(m.roa.area_cm2, 0.4);  // severe (the paper's threshold)
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
@@ -134,10 +141,7 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   ASSERT_TRUE(c.result.converged) << c.result.message;
   const ClinicalMetrics& m = c.result.metrics.back();
   const VectorXd& x = c.result.positions.back();
-  std::printf("normal: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
-              "above the annular plane, %d Newton iterations\n",
-              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
-              highest_above_annulus(c, x, "P2"), c.result.newton_iterations);
+  print_closure("normal", c);
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
   EXPECT_GT(closest_pair(c, x), 0.05);  // no leaflet passes through another
@@ -147,8 +151,7 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   const Closure c = close_valve("builtin:dilated");
   ASSERT_TRUE(c.result.converged) << c.result.message;
   const ClinicalMetrics& m = c.result.metrics.back();
-  std::printf("dilated: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa\n",
-              m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa);
+  print_closure("dilated", c);
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
 }

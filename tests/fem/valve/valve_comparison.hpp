@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fem/io/mesh_source.hpp"
+#include "fem/valve/valve_import.hpp"
 #include "fem/valve/valve_model.hpp"
 
 namespace valveplan::test {
@@ -87,6 +88,12 @@ inline void expect_same_valve(const fem::ValveModel& actual, const fem::ValveMod
   EXPECT_EQ(actual.chord_slack, expected.chord_slack);
   EXPECT_EQ(actual.circumferential_divisions, expected.circumferential_divisions);
   EXPECT_EQ(actual.radial_divisions, expected.radial_divisions);
+}
+
+/// `valve` as an import without chord laws sees it: every group at DESIGN's slack.
+inline fem::ValveModel with_design_chord_slack(fem::ValveModel valve) {
+  for (auto& [group, slack] : valve.chord_slack) slack = fem::design_chord_slack;
+  return valve;
 }
 
 /// A fresh folder under the system temporary folder, removed by the destructor.

@@ -66,9 +66,7 @@ TEST(ValveImport, WithoutSideFileTheFrameComesFromTheAnnulus) {
   const ValveModel valve = valve_from_mesh(source_of(builtin().mesh), {});
   EXPECT_EQ(valve.name, "valve.inp");
   // Chords without a law in the file get DESIGN §2's 5 mm slack (valve_import.hpp).
-  ValveModel expected = builtin();
-  for (auto& [group, slack] : expected.chord_slack) slack = 5.0;
-  test::expect_same_valve(valve, expected, 1e-15, 0.05);
+  test::expect_same_valve(valve, test::with_design_chord_slack(builtin()), 1e-15, 0.05);
   const ValveFrame& frame = valve.landmarks.frame;
   EXPECT_LE((frame.origin - builtin().landmarks.annular_plane.centroid).norm(), 1e-12);
   EXPECT_LE((frame.z_axis() - builtin().landmarks.annular_plane.normal).norm(), 1e-12);

@@ -65,9 +65,8 @@ TEST_P(ValveRoundTrip, GeneratedValveWithoutSideFileKeepsMeshAndAnnulus) {
   const ValveModel read = read_valve(mesh, std::nullopt);
   // Only the frame is the mesh's own, and the chords: without a law in the file they get
   // DESIGN §2's 5 mm slack (valve_import.hpp), not the generator's default.
-  ValveModel expected = normal_valve();
-  for (auto& [group, slack] : expected.chord_slack) slack = 5.0;
-  if (GetParam() == ".feb") expected.chord_slack = normal_valve().chord_slack;  // has laws
+  const ValveModel expected =  // .feb carries the laws
+      GetParam() == ".feb" ? normal_valve() : test::with_design_chord_slack(normal_valve());
   test::expect_same_valve(read, expected, 1e-9, 0.05);
   EXPECT_EQ(read.landmarks.annulus_loop, normal_valve().landmarks.annulus_loop);
 }
