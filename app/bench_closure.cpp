@@ -67,9 +67,24 @@ int main(int argc, char** argv) {
   hooks.timings = &timings;
   if (log)
     hooks.on_attempt = [&](const IncrementRecord& r) {
-      std::printf("  t %.5f dt %.2e %s: %d Newton (%d rounds), |r| %.2e %s [%.1f s]\n", r.time,
-                  r.increment, r.accepted ? "accepted" : "CUT", r.iterations, r.rounds,
-                  r.newton.residual, r.newton.message.c_str(), seconds_since(start));
+      // How the steps went: how many the contact step limit shortened, their median length,
+      // and where the residual stood every 50 accepted steps.
+      const std::vector<double>& lengths = r.newton.step_lengths;
+      std::vector<double> shortened;
+      for (const double a : lengths)
+        if (a < 1.0) shortened.push_back(a);
+      std::sort(shortened.begin(), shortened.end());
+      std::printf(
+          "  t %.5f dt %.2e %s: %d Newton (%d rounds, %zu accepted, %zu shortened, median "
+          "%.2g), |r| %.2e %s [%.1f s]\n",
+          r.time, r.increment, r.accepted ? "accepted" : "CUT", r.iterations, r.rounds,
+          lengths.size(), shortened.size(),
+          shortened.empty() ? 1.0 : shortened[shortened.size() / 2], r.newton.residual,
+          r.newton.message.c_str(), seconds_since(start));
+      std::printf("    |r|:");
+      const std::vector<double>& history = r.newton.residual_history;
+      for (std::size_t k = 0; k < history.size(); k += 50) std::printf(" %.1e", history[k]);
+      std::printf("\n");
       std::fflush(stdout);
     };
   // The solver options the scenario cannot set (benchmark experiments).
@@ -101,6 +116,14 @@ int main(int argc, char** argv) {
       100.0 * timings.step_limit_seconds / solve, 100.0 * timings.sparse_assembly_seconds / solve,
       100.0 * timings.factorization_seconds / solve, timings.factorizations,
       100.0 * timings.solve_seconds / solve, timings.evaluations);
+  std::printf(
+      "  linear algebra: %d analyses, %d Cholesky attempts for %d factorizations, %d LU, "
+      "%d GMRES solves (%.1f iterations each)\n",
+      timings.analyses, timings.cholesky_attempts, timings.factorizations,
+      timings.lu_factorizations, timings.gmres_solves,
+      timings.gmres_solves > 0
+          ? static_cast<double>(timings.gmres_iterations) / timings.gmres_solves
+          : 0.0);
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     std::printf(

@@ -234,18 +234,21 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   if (!report.pattern_reused) {
     s.cholesky.analyzePattern(to_factor);
     s.remember_pattern(to_factor);
+    if (s.timings) ++s.timings->analyses;
   }
   double mean_diagonal = to_factor.diagonal().cwiseAbs().mean();
   if (!(mean_diagonal > 0)) mean_diagonal = 1.0;
   s.shift = 0.0;
   s.cholesky.setShift(0.0);
   s.cholesky.factorize(to_factor);
+  if (s.timings) ++s.timings->cholesky_attempts;
   report.positive_definite = s.cholesky.info() == Eigen::Success;
   if (!report.positive_definite && allow_shift) {
     double shift = 1e-10 * mean_diagonal;
     for (int attempt = 0; attempt < s.options.max_shift_attempts; ++attempt, shift *= 10.0) {
       s.cholesky.setShift(shift);
       s.cholesky.factorize(to_factor);
+      if (s.timings) ++s.timings->cholesky_attempts;
       if (s.cholesky.info() == Eigen::Success) {
         s.shift = shift;
         break;
@@ -256,6 +259,7 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
     // Indefinite beyond repair by shifting (or shifting not allowed): LU on the full matrix.
     s.lu.emplace();
     s.lu->compute(matrix);
+    if (s.timings) ++s.timings->lu_factorizations;
     if (s.lu->info() != Eigen::Success) {
       report.message = "tangent is singular (CHOLMOD and UMFPACK both failed)";
       return report;
@@ -297,12 +301,17 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
                                : s.options.gmres_tolerance;
   const int iterations = s.gmres(rhs, solution, tolerance);
   report.gmres_iterations = iterations;
+  if (s.timings) {
+    ++s.timings->gmres_solves;
+    s.timings->gmres_iterations += std::max(iterations, 0);
+  }
   if (iterations >= 0) {
     report.ok = true;
     return report;
   }
   // GMRES stagnated: exact LU solve of the non-symmetric matrix.
   Eigen::UmfPackLU<SparseMatrix> lu(s.matrix);
+  if (s.timings) ++s.timings->lu_factorizations;
   if (lu.info() == Eigen::Success) {
     *solution = lu.solve(rhs);
     report.ok = lu.info() == Eigen::Success;

@@ -16,6 +16,11 @@ struct Timings {
   double solve_seconds = 0.0;                  ///< back-substitution / GMRES [s]
   int evaluations = 0;                         ///< problem evaluations
   int factorizations = 0;
+  int analyses = 0;                ///< symbolic analyses (tangent pattern changed)
+  int cholesky_attempts = 0;       ///< numeric Cholesky factorizations, shifted retries included
+  int lu_factorizations = 0;       ///< UMFPACK fallbacks (indefinite, or GMRES stagnated)
+  long gmres_iterations = 0;       ///< inner iterations of the non-symmetric solves
+  int gmres_solves = 0;
 };
 
 }  // namespace valveplan::fem

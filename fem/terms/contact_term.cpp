@@ -342,54 +342,103 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
   const std::vector<Vec3> n0 = gauss_point_normals(x0);
   const int n = static_cast<int>(y0.size());
   std::vector<Vec3> midpoints(n);
+  std::vector<double> moves(n);
   double largest_move = 0.0;
   for (int i = 0; i < n; ++i) {
     if (!y0[i].allFinite() || !y1[i].allFinite()) return 1.0;  // evaluate() rejects it
     midpoints[i] = 0.5 * (y0[i] + y1[i]);
-    largest_move = std::max(largest_move, (y1[i] - y0[i]).norm());
+    moves[i] = (y1[i] - y0[i]).norm();
+    largest_move = std::max(largest_move, moves[i]);
   }
   if (largest_move == 0.0) return 1.0;
   const double r_out = potential_.parameters().r_out;
   const double eta = step_distance_fraction;
   const double w_tol = potential_.parameters().w_tol;
-  const double search_radius = r_out + largest_move;
-  const SpatialHash hash(midpoints, search_radius);
-  double alpha = 1.0;
 
+  // The cap of one candidate pair (1 when it does not limit); symmetric in i and j.
+  auto pair_limit = [&](int i, int j) {
+    double alpha = 1.0;
+    const Vec3 d0 = y0[i] - y0[j];
+    const Vec3 motion = (y1[i] - y0[i]) - (y1[j] - y0[j]);
+    const double a = motion.squaredNorm();
+    const double r0 = d0.norm();
+    if (a == 0.0 || r0 == 0.0) return alpha;
+    const double closest_time = std::clamp(-d0.dot(motion) / a, 0.0, 1.0);
+    const double closest = (d0 + closest_time * motion).norm();
+    if (closest >= r_out) return alpha;
+    // (a) |d0 + t D| >= floor: first root of a t^2 + b t + c = 0 (b < 0 when closing).
+    const double distance_floor = eta * std::min(r0, r_out);
+    if (closest < distance_floor) {
+      const double b = 2.0 * d0.dot(motion);
+      const double c = r0 * r0 - distance_floor * distance_floor;
+      const double discriminant = std::max(b * b - 4.0 * a * c, 0.0);
+      alpha = std::min(alpha, 2.0 * c / (-b + std::sqrt(discriminant)));
+    }
+    // (b) crossing of either point's tangent plane near the other point.
+    for (const Vec3& normal : {n0[j], n0[i]}) {
+      const double g0 = d0.dot(normal);
+      // Only a pair that faces the plane (within the normal test's cone) can tunnel
+      // through it; an oblique pair crossing it moves sideways past the point, and
+      // capping it would stall Newton (the cap shrinks with g0 at every iteration).
+      if (std::abs(g0) < w_tol * r0) continue;
+      const double g1 = (d0 + motion).dot(normal);
+      if (!((g0 > 0.0 && g1 < 0.0) || (g0 < 0.0 && g1 > 0.0))) continue;
+      const double crossing = g0 / (g0 - g1);
+      if ((d0 + crossing * motion).norm() < r_out) alpha = std::min(alpha, eta * crossing);
+    }
+    return alpha;
+  };
+
+  // Broad phase on step midpoints. Two points whose distance falls below R_out somewhere
+  // on the step have |m_i - m_j| < R_out + (|D_i| + |D_j|) / 2 (D the displacements). One
+  // search radius for all, R_out + the largest move, makes a few fast points (a free edge
+  // swinging by millimetres in an early Newton step) inflate every query to thousands of
+  // candidates; so the slowest 90 % ("slow", move <= the 90th percentile s) share a grid
+  // of cell R_out + s, and the fast 10 % search with their own radius: against the slow
+  // ones R_out + (|D_f| + s) / 2, against each other R_out + (|D_f| + the largest) / 2.
+  std::vector<double> sorted_moves = moves;
+  const auto percentile = sorted_moves.begin() + (9 * (n - 1)) / 10;
+  std::nth_element(sorted_moves.begin(), percentile, sorted_moves.end());
+  const double slow_move = *percentile;
+  std::vector<int> fast_points;
+  std::vector<char> fast(n, 0);
+  for (int i = 0; i < n; ++i)
+    if (moves[i] > slow_move) {
+      fast[i] = 1;
+      fast_points.push_back(i);
+    }
+  const double slow_radius = r_out + slow_move;
+  const SpatialHash hash(midpoints, slow_radius);
+  double alpha = 1.0;
 #pragma omp parallel for schedule(static, 64) reduction(min : alpha) if (n > kParallelPoints)
   for (int i = 0; i < n; ++i) {
+    if (fast[i]) continue;
     const int ea = point_element_[i];
-    hash.for_each_within(midpoints[i], search_radius, [&](int j, double) {
-      if (point_element_[j] <= ea || !admissible(i, j)) return;
-      const Vec3 d0 = y0[i] - y0[j];
-      const Vec3 motion = (y1[i] - y0[i]) - (y1[j] - y0[j]);
-      const double a = motion.squaredNorm();
-      const double r0 = d0.norm();
-      if (a == 0.0 || r0 == 0.0) return;
-      const double closest_time = std::clamp(-d0.dot(motion) / a, 0.0, 1.0);
-      const double closest = (d0 + closest_time * motion).norm();
-      if (closest >= r_out) return;
-      // (a) |d0 + t D| >= floor: first root of a t^2 + b t + c = 0 (b < 0 when closing).
-      const double distance_floor = eta * std::min(r0, r_out);
-      if (closest < distance_floor) {
-        const double b = 2.0 * d0.dot(motion);
-        const double c = r0 * r0 - distance_floor * distance_floor;
-        const double discriminant = std::max(b * b - 4.0 * a * c, 0.0);
-        alpha = std::min(alpha, 2.0 * c / (-b + std::sqrt(discriminant)));
-      }
-      // (b) crossing of either point's tangent plane near the other point.
-      for (const Vec3& normal : {n0[j], n0[i]}) {
-        const double g0 = d0.dot(normal);
-        // Only a pair that faces the plane (within the normal test's cone) can tunnel
-        // through it; an oblique pair crossing it moves sideways past the point, and
-        // capping it would stall Newton (the cap shrinks with g0 at every iteration).
-        if (std::abs(g0) < w_tol * r0) continue;
-        const double g1 = (d0 + motion).dot(normal);
-        if (!((g0 > 0.0 && g1 < 0.0) || (g0 < 0.0 && g1 > 0.0))) continue;
-        const double crossing = g0 / (g0 - g1);
-        if ((d0 + crossing * motion).norm() < r_out) alpha = std::min(alpha, eta * crossing);
-      }
+    hash.for_each_within(midpoints[i], slow_radius, [&](int j, double) {
+      if (fast[j] || point_element_[j] <= ea || !admissible(i, j)) return;
+      alpha = std::min(alpha, pair_limit(i, j));
     });
+  }
+  std::vector<Vec3> fast_midpoints;
+  for (const int f : fast_points) fast_midpoints.push_back(midpoints[f]);
+  const int fast_count = static_cast<int>(fast_points.size());
+  if (fast_count == 0) return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
+  const SpatialHash fast_hash(fast_midpoints, r_out + largest_move);
+#pragma omp parallel for schedule(dynamic, 8) reduction(min : alpha) if (fast_count > 256)
+  for (int k = 0; k < fast_count; ++k) {
+    const int f = fast_points[k];
+    const int ef = point_element_[f];
+    hash.for_each_within_any(midpoints[f], r_out + 0.5 * (moves[f] + slow_move),
+                             [&](int j, double) {
+                               if (fast[j] || !admissible(f, j)) return;
+                               alpha = std::min(alpha, pair_limit(f, j));
+                             });
+    fast_hash.for_each_within(midpoints[f], r_out + 0.5 * (moves[f] + largest_move),
+                              [&](int l, double) {
+                                const int g = fast_points[l];
+                                if (point_element_[g] <= ef || !admissible(f, g)) return;
+                                alpha = std::min(alpha, pair_limit(f, g));
+                              });
   }
   return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
 }

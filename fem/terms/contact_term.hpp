@@ -108,9 +108,11 @@ class ContactTerm final : public EnergyTerm {
   /// Largest alpha in (0, 1] such that the step x0 -> x0 + alpha (x1 - x0) does not tunnel.
   /// Gauss points move linearly in alpha: d(t) = d0 + t D for each pair. Candidates are the
   /// admissible pairs whose distance falls below R_out somewhere on the step, found with
-  /// the broad phase on step midpoints with the cell inflated to R_out + m, m the largest
-  /// Gauss-point displacement of the step (then min_t |d(t)| < R_out implies
-  /// |d(1/2)| < R_out + m). For each candidate, alpha is capped so that
+  /// the broad phase on step midpoints: min_t |d(t)| < R_out implies
+  /// |d(1/2)| < R_out + (m_i + m_j) / 2, m the Gauss points' displacements over the step;
+  /// the 90 % slowest points share a grid of cell R_out + their largest m, the others
+  /// search with radii from their own m (see the source). For each candidate, alpha is
+  /// capped so that
   ///  (a) |d(t)| stays >= eta min(|d0|, R_out) (no pair closes more than half its gap,
   ///      counted from R_out for pairs that start out of range), and
   ///  (b) if d(t) . n changes sign over the step for n = n_j or n_i (unit normals at x0)
@@ -123,7 +125,8 @@ class ContactTerm final : public EnergyTerm {
   /// Pairs that fail the exclusion rules (including the accepted-state normal test) are
   /// not limited. The normals are not rotated along the step, so (b) is a heuristic, not a
   /// continuous collision test. Cost grows with the point density in balls of radius
-  /// R_out + m: huge trial steps (m >> R_out) approach the O(n^2) search.
+  /// R_out + m: a trial step that moves most points far (m >> R_out) approaches the
+  /// O(n^2) search; a few fast points only cost their own queries.
   double max_step(const VectorXd& x0, const VectorXd& x1) const override;
 
   /// Stores Gauss-point positions and normals at the accepted state x for the normal test.

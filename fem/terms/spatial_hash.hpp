@@ -32,6 +32,12 @@ class SpatialHash {
   template <class Visit>
   void for_each_within(const Vec3& q, double radius, Visit&& visit) const;
 
+  /// The same for any radius > 0: visits the cells the ball's bounding box overlaps, or
+  /// every point when those cells outnumber the points (a query far larger than the
+  /// cloud's spacing).
+  template <class Visit>
+  void for_each_within_any(const Vec3& q, double radius, Visit&& visit) const;
+
   /// Every pair (i, j), i < j, with |p_i - p_j| < radius <= cell_size, sorted
   /// lexicographically.
   std::vector<std::array<int, 2>> pairs_within(double radius) const;
@@ -69,7 +75,37 @@ void SpatialHash::for_each_within(const Vec3& q, double radius, Visit&& visit) c
         for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
           const Entry& e = entries_[k];
           // Other cells that share the bucket are skipped, so each point is seen once.
-          if (e.cell != cell) continue;
+          // (Element-wise: std::array's operator!= is a memcmp call, ~10 % of a closure.)
+          if (e.cell[0] != cell[0] || e.cell[1] != cell[1] || e.cell[2] != cell[2]) continue;
+          const double squared = (e.position - q).squaredNorm();
+          if (squared < radius_squared) visit(e.index, squared);
+        }
+      }
+}
+
+template <class Visit>
+void SpatialHash::for_each_within_any(const Vec3& q, double radius, Visit&& visit) const {
+  VP_CHECK(radius > 0.0, "query radius must be > 0");
+  const double radius_squared = radius * radius;
+  const std::array<std::int64_t, 3> low = cell_of(q - Vec3::Constant(radius));
+  const std::array<std::int64_t, 3> high = cell_of(q + Vec3::Constant(radius));
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) cells *= static_cast<double>(high[k] - low[k] + 1);
+  if (cells > static_cast<double>(entries_.size())) {
+    for (const Entry& e : entries_) {
+      const double squared = (e.position - q).squaredNorm();
+      if (squared < radius_squared) visit(e.index, squared);
+    }
+    return;
+  }
+  for (std::int64_t z = low[2]; z <= high[2]; ++z)
+    for (std::int64_t y = low[1]; y <= high[1]; ++y)
+      for (std::int64_t x = low[0]; x <= high[0]; ++x) {
+        const std::array<std::int64_t, 3> cell{x, y, z};
+        const std::size_t bucket = bucket_of(cell);
+        for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
+          const Entry& e = entries_[k];
+          if (e.cell[0] != x || e.cell[1] != y || e.cell[2] != z) continue;
           const double squared = (e.position - q).squaredNorm();
           if (squared < radius_squared) visit(e.index, squared);
         }

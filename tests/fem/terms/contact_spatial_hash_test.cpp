@@ -71,6 +71,30 @@ TEST(SpatialHash, QueryVisitsEachNeighbourOnceWithItsSquaredDistance) {
   EXPECT_THROW(hash.for_each_within(q, 0.7, [](int, double) {}), std::logic_error);
 }
 
+// Radii above the cell size (the step limit's fast movers): the same points as brute force,
+// each once, through the cell walk (radii of 2 and 2.75 cells: 125 to 343 cells, fewer than
+// the 400 points) and the whole-cloud fallback (radius 40 cells).
+TEST(SpatialHash, LargeRadiusQueryMatchesBruteForce) {
+  std::mt19937 rng(11);
+  const std::vector<Vec3> points = uniform_cloud(400, 3.0, Vec3::Zero(), &rng);
+  const SpatialHash hash(points, 0.2);
+  for (const double radius : {0.4, 0.55, 8.0}) {
+    const Vec3 q(1.3, 1.6, 1.1);
+    std::vector<int> visited(points.size(), 0);
+    hash.for_each_within_any(q, radius, [&](int j, double squared) {
+      ++visited[j];
+      EXPECT_DOUBLE_EQ(squared, (points[j] - q).squaredNorm());
+    });
+    int inside = 0;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      const bool near = (points[j] - q).norm() < radius;
+      inside += near;
+      EXPECT_EQ(visited[j], near ? 1 : 0) << "point " << j << ", radius " << radius;
+    }
+    EXPECT_GT(inside, 0) << radius;
+  }
+}
+
 TEST(SpatialHash, BuildAndSearchScaleLinearly) {
   // Constant density: 4x the points in 4x the volume. O(n) predicts a time ratio of 4;
   // the bound is loose (timing noise on a shared machine) but rejects O(n^2) (ratio 16).
