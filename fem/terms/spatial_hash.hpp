@@ -1,9 +1,9 @@
 // Broad phase for contact: a uniform grid of cubic cells over a point cloud (the Gauss
 // points of the contact surfaces), stored as a hash table so that memory and build time
-// are O(n) whatever the extent of the cloud. A query visits the 27 cells around the query
-// point and keeps the points strictly closer than the radius, so for radius <= cell size
-// it returns exactly the points a brute-force search returns (tests/fem/terms checks this
-// on random clouds). Built once per evaluation (the mesh moves); read-only afterwards and
+// are O(n) whatever the extent of the cloud. A query visits the (at most 27) cells its
+// ball's bounding box overlaps and keeps the points strictly closer than the radius, so
+// for radius <= cell size it returns exactly the points a brute-force search returns
+// (tests/fem/terms checks this on random clouds). Built once per evaluation (the mesh moves); read-only afterwards and
 // safe to query from many threads.
 #pragma once
 
@@ -49,6 +49,11 @@ class SpatialHash {
     int index;
   };
   std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
+  /// Visits the points strictly within `radius` of q among the cells low..high (per axis,
+  /// inclusive), cell by cell in z, y, x order.
+  template <class Visit>
+  void visit_box(const Vec3& q, double radius, const std::array<std::int64_t, 3>& low,
+                 const std::array<std::int64_t, 3>& high, Visit& visit) const;
   std::size_t bucket_of(const std::array<std::int64_t, 3>& cell) const;
 
   double cell_size_;
@@ -65,46 +70,41 @@ std::vector<std::array<int, 2>> brute_force_pairs_within(const std::vector<Vec3>
 template <class Visit>
 void SpatialHash::for_each_within(const Vec3& q, double radius, Visit&& visit) const {
   VP_CHECK(radius <= cell_size_, "query radius larger than the cell size");
-  const double radius_squared = radius * radius;
-  const std::array<std::int64_t, 3> center = cell_of(q);
-  for (std::int64_t dz = -1; dz <= 1; ++dz)
-    for (std::int64_t dy = -1; dy <= 1; ++dy)
-      for (std::int64_t dx = -1; dx <= 1; ++dx) {
-        const std::array<std::int64_t, 3> cell{center[0] + dx, center[1] + dy, center[2] + dz};
-        const std::size_t bucket = bucket_of(cell);
-        for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
-          const Entry& e = entries_[k];
-          // Other cells that share the bucket are skipped, so each point is seen once.
-          // (Element-wise: std::array's operator!= is a memcmp call, ~10 % of a closure.)
-          if (e.cell[0] != cell[0] || e.cell[1] != cell[1] || e.cell[2] != cell[2]) continue;
-          const double squared = (e.position - q).squaredNorm();
-          if (squared < radius_squared) visit(e.index, squared);
-        }
-      }
+  // radius <= the cell size: the box spans at most 3 cells per axis (27 in all).
+  visit_box(q, radius, cell_of(q - Vec3::Constant(radius)), cell_of(q + Vec3::Constant(radius)),
+            visit);
 }
 
 template <class Visit>
 void SpatialHash::for_each_within_any(const Vec3& q, double radius, Visit&& visit) const {
   VP_CHECK(radius > 0.0, "query radius must be > 0");
-  const double radius_squared = radius * radius;
   const std::array<std::int64_t, 3> low = cell_of(q - Vec3::Constant(radius));
   const std::array<std::int64_t, 3> high = cell_of(q + Vec3::Constant(radius));
   double cells = 1.0;
   for (int k = 0; k < 3; ++k) cells *= static_cast<double>(high[k] - low[k] + 1);
-  if (cells > static_cast<double>(entries_.size())) {
-    for (const Entry& e : entries_) {
-      const double squared = (e.position - q).squaredNorm();
-      if (squared < radius_squared) visit(e.index, squared);
-    }
+  if (cells <= static_cast<double>(entries_.size())) {
+    visit_box(q, radius, low, high, visit);
     return;
   }
+  const double radius_squared = radius * radius;
+  for (const Entry& e : entries_) {
+    const double squared = (e.position - q).squaredNorm();
+    if (squared < radius_squared) visit(e.index, squared);
+  }
+}
+
+template <class Visit>
+void SpatialHash::visit_box(const Vec3& q, double radius, const std::array<std::int64_t, 3>& low,
+                            const std::array<std::int64_t, 3>& high, Visit& visit) const {
+  const double radius_squared = radius * radius;
   for (std::int64_t z = low[2]; z <= high[2]; ++z)
     for (std::int64_t y = low[1]; y <= high[1]; ++y)
       for (std::int64_t x = low[0]; x <= high[0]; ++x) {
-        const std::array<std::int64_t, 3> cell{x, y, z};
-        const std::size_t bucket = bucket_of(cell);
+        const std::size_t bucket = bucket_of({x, y, z});
         for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
           const Entry& e = entries_[k];
+          // Other cells that share the bucket are skipped, so each point is seen once.
+          // (Element-wise: std::array's operator!= is a memcmp call, ~10 % of a closure.)
           if (e.cell[0] != x || e.cell[1] != y || e.cell[2] != z) continue;
           const double squared = (e.position - q).squaredNorm();
           if (squared < radius_squared) visit(e.index, squared);
