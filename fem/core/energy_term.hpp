@@ -60,6 +60,13 @@ class EnergyTerm {
   virtual double max_step(const VectorXd& /*x0*/, const VectorXd& /*x1*/) const { return 1.0; }
   /// Called once per accepted state (contact pairs, sticky captures).
   virtual void update_state(const VectorXd& /*x*/) {}
+  /// Within an increment, before the residual at a trial iterate x (not an equilibrium) is
+  /// evaluated: filters that follow the configuration (contact pairs admitted by the
+  /// normal test at x). revert_iterate() undoes the last call (the trial was rejected);
+  /// restart_increment() undoes all since update_state (the increment is retried).
+  virtual bool update_iterate(const VectorXd& /*x*/) { return false; }
+  virtual void revert_iterate() {}
+  virtual void restart_increment() {}
   /// False for follower loads: then value() is only a merit surrogate (see class comment).
   virtual bool is_conservative() const { return true; }
 

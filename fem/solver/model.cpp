@@ -90,4 +90,21 @@ void Model::update_state(const VectorXd& x) {
     if (entry.active) entry.term->update_state(x);
 }
 
+bool Model::update_iterate(const VectorXd& x) {
+  bool changed = false;
+  for (auto& entry : terms_)
+    if (entry.active) changed = entry.term->update_iterate(x) || changed;
+  return changed;
+}
+
+void Model::revert_iterate() {
+  for (auto& entry : terms_)
+    if (entry.active) entry.term->revert_iterate();
+}
+
+void Model::restart_increment() {
+  for (auto& entry : terms_)
+    if (entry.active) entry.term->restart_increment();
+}
+
 }  // namespace valveplan::fem

@@ -61,6 +61,10 @@ class Model {
   bool all_active_conservative() const;
   /// Notifies every term of an accepted state (contact pair lists, sticky captures).
   void update_state(const VectorXd& x);
+  /// EnergyTerm::update_iterate, revert_iterate and restart_increment of the active terms.
+  bool update_iterate(const VectorXd& x);  ///< whether any term's filter changed
+  void revert_iterate();
+  void restart_increment();
 
  private:
   void add_constraint(int dof, double displacement, int curve);

@@ -34,11 +34,12 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 // A step that is inadmissible or multiplies the residual by more than 4 is retried from
 // the same iterate with 4x the damping. Every accepted state is judged on the static
 // residual alone.
-NewtonReport solve_pseudo_transient(const Model& model, double t, const SteppingOptions& options,
+NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOptions& options,
                                     SolverWorkspace* workspace, VectorXd* y, int* iterations,
                                     int* rounds) {
   LinearSolver* linear_solver = &workspace->linear_solver;
   VectorXd trial = *y;
+  model.restart_increment();
   InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
   const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler, options.timings);
   const double scale = damped.force_scale(trial);
@@ -101,10 +102,11 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
       const VectorXd candidate = trial + alpha * direction;
       // Anchored at the candidate, the damped residual is the static one there.
       inertia.set_anchor(model.full_state(candidate, t));
+      const bool new_pairs = model.update_iterate(model.full_state(candidate, t));
       const double trial_merit = damped.evaluate(candidate, &trial_residual, &trial_tangent);
       const double trial_norm = trial_residual.norm();
-      const bool admissible = std::isfinite(trial_merit) && trial_residual.allFinite();
-      if (admissible && trial_norm <= max_growth * norm) {
+      const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
+      if (admissible && (trial_norm <= max_growth * norm || new_pairs)) {
         const double ratio = trial_norm / norm;
         const double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
         const double next = std::clamp(factor * change, min_factor, max_factor);
@@ -119,6 +121,7 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
         accepted = true;
       } else {
         inertia.set_anchor(model.full_state(trial, t));
+        model.revert_iterate();
       }
     }
     if (accepted) {
@@ -140,7 +143,7 @@ NewtonReport solve_pseudo_transient(const Model& model, double t, const Stepping
 }
 
 // One increment to time t from the converged *y; on success *y is the new equilibrium.
-NewtonReport solve_increment(const Model& model, double t, const SteppingOptions& options,
+NewtonReport solve_increment(Model& model, double t, const SteppingOptions& options,
                              SolverWorkspace* workspace, VectorXd* y, int* iterations,
                              int* rounds) {
   if (options.dof_masses.size() == model.dof_count())

@@ -220,6 +220,49 @@ void ContactTerm::update_state(const VectorXd& x) {
   for (const Vec3& p : positions) VP_CHECK(p.allFinite(), "accepted state is not finite");
   accepted_positions_ = std::move(positions);
   accepted_normals_ = gauss_point_normals(x);
+  admitted_partners_.assign(accepted_positions_.size(), {});
+  admitted_log_.clear();
+  admitted_before_last_ = 0;
+}
+
+bool ContactTerm::update_iterate(const VectorXd& x) {
+  const std::vector<Vec3> y = gauss_point_positions(x);
+  admitted_before_last_ = admitted_log_.size();
+  for (const Vec3& p : y)
+    if (!p.allFinite()) return false;
+  const std::vector<Vec3> normals = gauss_point_normals(x);
+  const double r_out = potential_.parameters().r_out;
+  const double w_tol = potential_.parameters().w_tol;
+  const SpatialHash hash(y, r_out);
+  const int n = static_cast<int>(y.size());
+  for (int i = 0; i < n; ++i)
+    hash.for_each_within(y[i], r_out, [&](int j, double squared) {
+      if (j <= i || admissible(i, j)) return;
+      if (!passes_exclusions(i, j)) return;
+      const Vec3 d = y[i] - y[j];
+      const double bound = w_tol * std::sqrt(squared);
+      if (!(bound > 0.0) || std::abs(d.dot(normals[i])) < bound ||
+          std::abs(d.dot(normals[j])) < bound)
+        return;
+      admitted_partners_[i].push_back(j);
+      admitted_partners_[j].push_back(i);
+      admitted_log_.emplace_back(i, j);
+    });
+  return admitted_log_.size() > admitted_before_last_;
+}
+
+void ContactTerm::revert_iterate() {
+  while (admitted_log_.size() > admitted_before_last_) {
+    const auto [i, j] = admitted_log_.back();
+    admitted_partners_[i].pop_back();
+    admitted_partners_[j].pop_back();
+    admitted_log_.pop_back();
+  }
+}
+
+void ContactTerm::restart_increment() {
+  admitted_before_last_ = 0;
+  revert_iterate();
 }
 
 bool ContactTerm::admissible_pair(int i, int j) const {
@@ -228,7 +271,7 @@ bool ContactTerm::admissible_pair(int i, int j) const {
   return admissible(i, j);
 }
 
-bool ContactTerm::admissible(int i, int j) const {
+bool ContactTerm::passes_exclusions(int i, int j) const {
   const int element_i = point_element_[i], element_j = point_element_[j];
   if (element_i == element_j) return false;
   const Element& a = elements_[element_i];
@@ -236,15 +279,20 @@ bool ContactTerm::admissible(int i, int j) const {
   if (a.surface == b.surface && !self_contact_) return false;
   if (share_node(a.nodes, a.node_count, b.nodes, b.node_count)) return false;
   const double mesh_size = std::max(a.size, b.size);
-  if ((gauss_points_[i].reference_position - gauss_points_[j].reference_position).squaredNorm() <
-      mesh_size * mesh_size)
-    return false;
+  return (gauss_points_[i].reference_position - gauss_points_[j].reference_position)
+             .squaredNorm() >= mesh_size * mesh_size;
+}
+
+bool ContactTerm::admissible(int i, int j) const {
+  if (!passes_exclusions(i, j)) return false;
   const Vec3 d = accepted_positions_[i] - accepted_positions_[j];
   const double r = d.norm();
-  if (!(r > 0.0)) return false;
   const double bound = potential_.parameters().w_tol * r;
-  return std::abs(d.dot(accepted_normals_[i])) >= bound &&
-         std::abs(d.dot(accepted_normals_[j])) >= bound;
+  if (r > 0.0 && std::abs(d.dot(accepted_normals_[i])) >= bound &&
+      std::abs(d.dot(accepted_normals_[j])) >= bound)
+    return true;
+  const std::vector<int>& extra = admitted_partners_[i];
+  return std::find(extra.begin(), extra.end(), j) != extra.end();
 }
 
 double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const {
@@ -340,6 +388,7 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
   const std::vector<Vec3> y0 = gauss_point_positions(x0);
   const std::vector<Vec3> y1 = gauss_point_positions(x1);
   const std::vector<Vec3> n0 = gauss_point_normals(x0);
+  const std::vector<Vec3> n1 = gauss_point_normals(x1);
   const int n = static_cast<int>(y0.size());
   std::vector<Vec3> midpoints(n);
   std::vector<double> moves(n);
@@ -354,6 +403,20 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
   const double r_out = potential_.parameters().r_out;
   const double eta = step_distance_fraction;
   const double w_tol = potential_.parameters().w_tol;
+
+  // Pairs the limit watches: the admissible ones, and (with the filter refreshed at
+  // iterates) those that pass the normal test at x0, which update_iterate admits as soon
+  // as they come within R_out.
+  auto faces = [&](const std::vector<Vec3>& y, const std::vector<Vec3>& normals, int i, int j) {
+    const Vec3 d = y[i] - y[j];
+    const double bound = w_tol * d.norm();
+    return bound > 0.0 && std::abs(d.dot(normals[i])) >= bound &&
+           std::abs(d.dot(normals[j])) >= bound;
+  };
+  auto limited = [&](int i, int j) {
+    if (admissible(i, j)) return true;
+    return passes_exclusions(i, j) && (faces(y0, n0, i, j) || faces(y1, n1, i, j));
+  };
 
   // The cap of one candidate pair (1 when it does not limit); symmetric in i and j.
   auto pair_limit = [&](int i, int j) {
@@ -415,7 +478,7 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     if (fast[i]) continue;
     const int ea = point_element_[i];
     hash.for_each_within(midpoints[i], slow_radius, [&](int j, double) {
-      if (fast[j] || point_element_[j] <= ea || !admissible(i, j)) return;
+      if (fast[j] || point_element_[j] <= ea || !limited(i, j)) return;
       alpha = std::min(alpha, pair_limit(i, j));
     });
   }
@@ -430,13 +493,13 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     const int ef = point_element_[f];
     hash.for_each_within_any(midpoints[f], r_out + 0.5 * (moves[f] + slow_move),
                              [&](int j, double) {
-                               if (fast[j] || !admissible(f, j)) return;
+                               if (fast[j] || !limited(f, j)) return;
                                alpha = std::min(alpha, pair_limit(f, j));
                              });
     fast_hash.for_each_within(midpoints[f], r_out + 0.5 * (moves[f] + largest_move),
                               [&](int l, double) {
                                 const int g = fast_points[l];
-                                if (point_element_[g] <= ef || !admissible(f, g)) return;
+                                if (point_element_[g] <= ef || !limited(f, g)) return;
                                 alpha = std::min(alpha, pair_limit(f, g));
                               });
   }

@@ -131,6 +131,11 @@ class ContactTerm final : public EnergyTerm {
 
   /// Stores Gauss-point positions and normals at the accepted state x for the normal test.
   void update_state(const VectorXd& x) override;
+  /// Admits for the rest of the increment the pairs within R_out at x that pass the normal
+  /// test there (and fail it at the accepted state).
+  bool update_iterate(const VectorXd& x) override;
+  void revert_iterate() override;
+  void restart_increment() override;
 
   const ContactPotential& potential() const { return potential_; }
   bool self_contact() const { return self_contact_; }
@@ -167,6 +172,7 @@ class ContactTerm final : public EnergyTerm {
   Vec3 tangent_cross(const VectorXd& x, int point) const;  ///< x_xi x x_eta (unnormalized)
   std::vector<Vec3> gauss_point_normals(const VectorXd& x) const;
   bool admissible(int i, int j) const;  ///< admissible_pair without the range check
+  bool passes_exclusions(int i, int j) const;  ///< rules 1-3 (all but the normal test)
   void check_size(const VectorXd& x) const;
 
   ContactPotential potential_;
@@ -178,6 +184,10 @@ class ContactTerm final : public EnergyTerm {
   std::vector<ContactGaussPoint> gauss_points_;
   std::vector<Vec3> accepted_positions_;  ///< at the last accepted state [mm]
   std::vector<Vec3> accepted_normals_;    ///< unit, at the last accepted state
+  /// Per Gauss point, partners admitted at iterates of this increment (appended in order).
+  std::vector<std::vector<int>> admitted_partners_;
+  std::vector<std::pair<int, int>> admitted_log_;  ///< (i, j), i < j, in admission order
+  std::size_t admitted_before_last_ = 0;           ///< admitted_log_ size before the last call
 };
 
 /// Contact area [mm^2]: the current area of the Gauss points with non-zero traction

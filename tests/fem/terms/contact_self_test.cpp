@@ -1,6 +1,7 @@
 // Self contact of one folded sheet (fem/terms/contact_term.hpp): pairs across the fold are
 // found, neighbours on the sheet are skipped, the energy is the sum over the listed pairs,
-// the normal test uses the accepted state, and self contact can be switched off.
+// the normal test uses the accepted state and pairs admitted at iterates of the increment,
+// the step limit watches facing pairs, and self contact can be switched off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -131,6 +132,51 @@ TEST(ContactSelf, NormalTestUsesTheAcceptedState) {
   EXPECT_EQ(term.evaluate(strip.folded, nullptr, nullptr), 0.0);
   term.update_state(strip.folded);
   EXPECT_GT(term.evaluate(strip.folded, nullptr, nullptr), 0.0);
+}
+
+TEST(ContactSelf, IteratesAdmitPairsForTheRestOfTheIncrement) {
+  const FoldedStrip strip;
+  ContactTerm term(strip.mesh, {strip.shells}, true, ContactParameters{});
+  ContactTerm accepted(strip.mesh, {strip.shells}, true, ContactParameters{});
+  accepted.update_state(strip.folded);
+  const double folded_energy = accepted.evaluate(strip.folded, nullptr, nullptr);
+  ASSERT_GT(folded_energy, 0.0);
+  // Accepted state flat: an iterate at the folded state admits the pairs facing there, the
+  // same set as an accepted folded state (all of them fail the test on the flat strip).
+  EXPECT_TRUE(term.update_iterate(strip.folded));
+  EXPECT_NEAR(term.evaluate(strip.folded, nullptr, nullptr), folded_energy, 1e-12 * folded_energy);
+  EXPECT_EQ(term.active_pairs(strip.folded).size(), accepted.active_pairs(strip.folded).size());
+  // A later iterate at the flat reference admits nothing and drops nothing.
+  EXPECT_FALSE(term.update_iterate(strip.mesh.reference_positions()));
+  term.revert_iterate();  // undoes only that last (empty) admission
+  EXPECT_NEAR(term.evaluate(strip.folded, nullptr, nullptr), folded_energy, 1e-12 * folded_energy);
+  term.restart_increment();
+  EXPECT_EQ(term.evaluate(strip.folded, nullptr, nullptr), 0.0);
+  EXPECT_TRUE(term.update_iterate(strip.folded));
+  term.revert_iterate();
+  EXPECT_EQ(term.evaluate(strip.folded, nullptr, nullptr), 0.0);
+  EXPECT_TRUE(term.update_iterate(strip.folded));
+  term.update_state(strip.mesh.reference_positions());  // a new accepted state clears them
+  EXPECT_EQ(term.evaluate(strip.folded, nullptr, nullptr), 0.0);
+}
+
+TEST(ContactSelf, StepLimitWatchesFacingPairsTheAcceptedStateExcludes) {
+  const FoldedStrip strip;
+  ContactTerm term(strip.mesh, {strip.shells}, true, ContactParameters{});
+  // From the fold (arms 0.3 mm apart, facing; not admissible at the flat accepted state)
+  // the upper arm is pushed 0.6 mm down, through the lower one: its plane is crossed at
+  // t = 1/2, so the step stops at eta t = 1/4 at the latest.
+  VectorXd through = strip.folded;
+  for (int node = 0; node < strip.mesh.node_count(); ++node)
+    if (strip.folded(3 * node + 2) > 0.149) through(3 * node + 2) -= 0.6;
+  const double alpha = term.max_step(strip.folded, through);
+  EXPECT_LE(alpha, 0.25 + 1e-9);
+  EXPECT_GT(alpha, 0.0);
+  // Sliding the upper arm along x keeps the gap: no limit.
+  VectorXd sliding = strip.folded;
+  for (int node = 0; node < strip.mesh.node_count(); ++node)
+    if (strip.folded(3 * node + 2) > 0.149) sliding(3 * node + 1) += 0.3;
+  EXPECT_EQ(term.max_step(strip.folded, sliding), 1.0);
 }
 
 TEST(ContactSelf, SwitchedOffSelfContactIgnoresTheFold) {
