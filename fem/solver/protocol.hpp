@@ -6,7 +6,9 @@
 // foundation stiffness anchored at the current iterate, fading as the residual falls, so
 // the residual each step is judged on is the static one and every accepted state is a
 // static equilibrium (residual with inertia removed below tolerance). History-dependent
-// terms (the contact pair filter) are updated to each accepted state, for the next one.
+// terms (the contact pair filter) are updated to each accepted state, for the next one;
+// within an increment the pseudo-transient loop lets them follow its iterates
+// (EnergyTerm::update_iterate: the contact admits pairs that come to face each other).
 #pragma once
 
 #include <functional>

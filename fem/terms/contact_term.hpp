@@ -26,17 +26,23 @@
 //     longer of the two elements' longest reference edges (neighbours on one surface);
 //  4. the normal test fails: |d^ . n_i| < w_tol or |d^ . n_j| < w_tol, with the pair
 //     direction d^ and the unit normals n taken at the last ACCEPTED state (update_state;
-//     the reference configuration until the first call).
+//     the reference configuration until the first call), unless the pair was admitted at
+//     an iterate of the current increment (update_iterate: within R_out and passing the
+//     test there).
 // Test 4 follows FEBio's FEContactPotential::Update, which admits an element pair when a
 // Gauss-point pair within R_out has |e12 . n1| >= w_tol (e12 the unit pair direction, n1
 // the current normal of the primary point). We test each Gauss-point pair, against both
-// normals (no surface is primary: a pair is counted once), and freeze the inputs of the
-// test at the accepted state. The filter is then a fixed function of the pair during a
-// load increment, so E is C^2 in x within an increment (as Phi is) and Newton sees no
-// switch. The price is a lag of one accepted state: a pair whose direction at the
-// accepted state fails the test (e.g. an edge sliding over another sheet, seen obliquely
-// before it arrives) is ignored until the next update_state, and a fold that forms within
-// one increment is only seen from the next (update_state must be called by the solver).
+// normals (no surface is primary: a pair is counted once). Judged at the accepted state
+// alone, the filter is a fixed function during an increment (E is C^2 there, Newton sees
+// no switch), but a pair that fails it there and comes to face the other sheet within the
+// increment (sheets millimetres apart and offset closing to 0.3 mm) would be ignored by
+// the energy and the step limit: the sheets closed in unopposed. So the solver calls
+// update_iterate at each trial iterate, which admits such pairs for the rest of the
+// increment, one way (refreshing both ways at every iterate cycled: pairs at the cone's
+// edge flipping); revert_iterate undoes the last call when the trial is rejected, and
+// restart_increment all of them when the increment is retried. E then changes only at
+// iterates that admit pairs (the pseudo-transient loop accepts such a step whatever its
+// residual growth).
 //
 // Assembly and threads: evaluate() runs OpenMP over surface elements (one thread below
 // 512 elements). Each element visits every admissible partner of its own Gauss points and
@@ -122,8 +128,9 @@ class ContactTerm final : public EnergyTerm {
   ///      cone; an oblique pair, e.g. a free edge touching a leaflet edge-on, crosses the
   ///      edge's own tangent plane sideways, and capping it would stall Newton as g0 -> 0),
   /// with eta = step_distance_fraction = 1/2. Tangential sliding at constant gap gets 1.
-  /// Pairs that fail the exclusion rules (including the accepted-state normal test) are
-  /// not limited. The normals are not rotated along the step, so (b) is a heuristic, not a
+  /// Limited are the admissible pairs and those that pass rules 1-3 and face each other
+  /// (the normal test) at x0 or at x1, which update_iterate would admit once within R_out;
+  /// others are not. The normals are not rotated along the step, so (b) is a heuristic, not a
   /// continuous collision test. Cost grows with the point density in balls of radius
   /// R_out + m: a trial step that moves most points far (m >> R_out) approaches the
   /// O(n^2) search; a few fast points only cost their own queries.
