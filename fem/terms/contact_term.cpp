@@ -232,18 +232,12 @@ bool ContactTerm::update_iterate(const VectorXd& x) {
     if (!p.allFinite()) return false;
   const std::vector<Vec3> normals = gauss_point_normals(x);
   const double r_out = potential_.parameters().r_out;
-  const double w_tol = potential_.parameters().w_tol;
   const SpatialHash hash(y, r_out);
   const int n = static_cast<int>(y.size());
   for (int i = 0; i < n; ++i)
-    hash.for_each_within(y[i], r_out, [&](int j, double squared) {
-      if (j <= i || admissible(i, j)) return;
-      if (!passes_exclusions(i, j)) return;
-      const Vec3 d = y[i] - y[j];
-      const double bound = w_tol * std::sqrt(squared);
-      if (!(bound > 0.0) || std::abs(d.dot(normals[i])) < bound ||
-          std::abs(d.dot(normals[j])) < bound)
-        return;
+    hash.for_each_within(y[i], r_out, [&](int j, double) {
+      if (j <= i || !passes_exclusions(i, j) || passes_filter(i, j)) return;
+      if (!faces(y[i] - y[j], normals[i], normals[j])) return;
       admitted_partners_[i].push_back(j);
       admitted_partners_[j].push_back(i);
       admitted_log_.emplace_back(i, j);
@@ -283,16 +277,22 @@ bool ContactTerm::passes_exclusions(int i, int j) const {
              .squaredNorm() >= mesh_size * mesh_size;
 }
 
-bool ContactTerm::admissible(int i, int j) const {
-  if (!passes_exclusions(i, j)) return false;
-  const Vec3 d = accepted_positions_[i] - accepted_positions_[j];
+bool ContactTerm::faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const {
   const double r = d.norm();
   const double bound = potential_.parameters().w_tol * r;
-  if (r > 0.0 && std::abs(d.dot(accepted_normals_[i])) >= bound &&
-      std::abs(d.dot(accepted_normals_[j])) >= bound)
+  return r > 0.0 && std::abs(d.dot(n_i)) >= bound && std::abs(d.dot(n_j)) >= bound;
+}
+
+bool ContactTerm::passes_filter(int i, int j) const {
+  if (faces(accepted_positions_[i] - accepted_positions_[j], accepted_normals_[i],
+            accepted_normals_[j]))
     return true;
   const std::vector<int>& extra = admitted_partners_[i];
   return std::find(extra.begin(), extra.end(), j) != extra.end();
+}
+
+bool ContactTerm::admissible(int i, int j) const {
+  return passes_exclusions(i, j) && passes_filter(i, j);
 }
 
 double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const {
@@ -404,18 +404,12 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
   const double eta = step_distance_fraction;
   const double w_tol = potential_.parameters().w_tol;
 
-  // Pairs the limit watches: the admissible ones, and (with the filter refreshed at
-  // iterates) those that pass the normal test at x0, which update_iterate admits as soon
-  // as they come within R_out.
-  auto faces = [&](const std::vector<Vec3>& y, const std::vector<Vec3>& normals, int i, int j) {
-    const Vec3 d = y[i] - y[j];
-    const double bound = w_tol * d.norm();
-    return bound > 0.0 && std::abs(d.dot(normals[i])) >= bound &&
-           std::abs(d.dot(normals[j])) >= bound;
-  };
+  // Pairs the limit watches: the admissible ones, and those that face each other at x0 or
+  // x1, which update_iterate admits as soon as they come within R_out.
   auto limited = [&](int i, int j) {
-    if (admissible(i, j)) return true;
-    return passes_exclusions(i, j) && (faces(y0, n0, i, j) || faces(y1, n1, i, j));
+    return passes_exclusions(i, j) &&
+           (passes_filter(i, j) || faces(y0[i] - y0[j], n0[i], n0[j]) ||
+            faces(y1[i] - y1[j], n1[i], n1[j]));
   };
 
   // The cap of one candidate pair (1 when it does not limit); symmetric in i and j.

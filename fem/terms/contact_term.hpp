@@ -180,6 +180,10 @@ class ContactTerm final : public EnergyTerm {
   std::vector<Vec3> gauss_point_normals(const VectorXd& x) const;
   bool admissible(int i, int j) const;  ///< admissible_pair without the range check
   bool passes_exclusions(int i, int j) const;  ///< rules 1-3 (all but the normal test)
+  /// The normal test for the pair direction d and the two points' unit normals.
+  bool faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const;
+  /// Rule 4: the normal test at the accepted state, or admitted at an iterate.
+  bool passes_filter(int i, int j) const;
   void check_size(const VectorXd& x) const;
 
   ContactPotential potential_;

@@ -3,8 +3,8 @@
 // are O(n) whatever the extent of the cloud. A query visits the (at most 27) cells its
 // ball's bounding box overlaps and keeps the points strictly closer than the radius, so
 // for radius <= cell size it returns exactly the points a brute-force search returns
-// (tests/fem/terms checks this on random clouds). Built once per evaluation (the mesh moves); read-only afterwards and
-// safe to query from many threads.
+// (tests/fem/terms checks this on random clouds). Built once per evaluation (the mesh
+// moves); read-only afterwards and safe to query from many threads.
 #pragma once
 
 #include <array>
