@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/timing_report.hpp"
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/io/vtk_writer.hpp"
@@ -26,6 +27,8 @@
 namespace {
 
 using namespace valveplan::fem;
+using valveplan::app::print_linear_algebra;
+using valveplan::app::print_time_shares;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -106,24 +109,8 @@ int main(int argc, char** argv) {
   std::printf("  %s  wall %.2f s (simulation %.2f s)  increments %d (+%d cut back)  Newton %d\n",
               converged ? "converged" : "FAILED", wall, result.wall_seconds, increments, failed,
               result.newton_iterations);
-  const double solve = result.wall_seconds;
-  std::printf("  shares:");
-  for (const auto& [name, seconds] : timings.term_seconds)
-    std::printf(" %s %.0f%%", name.c_str(), 100.0 * seconds / solve);
-  std::printf(
-      " | step limit (contact search) %.0f%% | sparse assembly %.0f%% | factorization %.0f%% "
-      "(%d) | solves %.0f%% | %d evaluations\n",
-      100.0 * timings.step_limit_seconds / solve, 100.0 * timings.sparse_assembly_seconds / solve,
-      100.0 * timings.factorization_seconds / solve, timings.factorizations,
-      100.0 * timings.solve_seconds / solve, timings.evaluations);
-  std::printf(
-      "  linear algebra: %d analyses, %d Cholesky attempts for %d factorizations, %d LU, "
-      "%d GMRES solves (%.1f iterations each)\n",
-      timings.analyses, timings.cholesky_attempts, timings.factorizations,
-      timings.lu_factorizations, timings.gmres_solves,
-      timings.gmres_solves > 0
-          ? static_cast<double>(timings.gmres_iterations) / timings.gmres_solves
-          : 0.0);
+  print_time_shares(timings, result.wall_seconds, "  ");
+  print_linear_algebra(timings, "  ");
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     std::printf(

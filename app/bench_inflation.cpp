@@ -15,12 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "app/timing_report.hpp"
 #include "fem/core/shape_meshes.hpp"
 #include "fem/solver/model_builder.hpp"
 
 namespace {
 
 using namespace valveplan::fem;
+using valveplan::app::print_time_shares;
 
 Scenario inflation_scenario(double damping, double increment, bool contact) {
   Scenario s;
@@ -72,16 +74,7 @@ void run(int divisions, ElementShape shape, double damping, double increment, bo
       shape == ElementShape::quad ? "quad" : "triangle", static_cast<int>(mesh.shells.size()),
       build.model->free_count(), converged ? "converged" : "FAILED   ", wall, cpu, increments,
       iterations, apex);
-  std::printf("         shares:");
-  for (const auto& [name, seconds] : timings.term_seconds)
-    std::printf(" %s %.0f%% (%.2f s)", name.c_str(), 100.0 * seconds / wall, seconds);
-  std::printf(
-      " | step limit (contact search) %.0f%% | sparse assembly %.0f%% (%.2f s) | factorization"
-      " %.0f%% (%d, %.2f s) | solves %.0f%% | %d evaluations\n",
-      100.0 * timings.step_limit_seconds / wall, 100.0 * timings.sparse_assembly_seconds / wall,
-      timings.sparse_assembly_seconds, 100.0 * timings.factorization_seconds / wall,
-      timings.factorizations, timings.factorization_seconds, 100.0 * timings.solve_seconds / wall,
-      timings.evaluations);
+  print_time_shares(timings, wall, "         ");
 }
 
 std::vector<int> parse_list(const std::string& text) {

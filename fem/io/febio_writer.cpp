@@ -13,6 +13,7 @@
 
 #include "fem/core/check.hpp"
 #include "fem/io/atomic_file.hpp"
+#include "fem/io/xml_document.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -31,29 +32,6 @@ std::string parameter(double value) {
   const auto result =
       std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 15);
   return std::string(buffer, result.ptr);
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string id_list(const std::vector<int>& indices) {
@@ -229,7 +207,7 @@ class FebioWriter {
     std::string title = model_.title;  // "--" may not appear inside an XML comment
     for (std::size_t at = title.find("--"); at != std::string::npos; at = title.find("--"))
       title.replace(at, 2, "- ");
-    out_ << "<!--\n  " << escaped(title)
+    out_ << "<!--\n  " << xml_escape(title)
          << "\n  Written by ValvePlan. Units: mm, N, MPa (kPa inputs / 1000), tonne/mm^3.\n"
             "  Approximations of ValvePlan's model (docs/valve_import.md, FEBio export):\n"
             "  FEBio shells replace the membrane + hinge-bending leaflet; the material is\n"
@@ -290,7 +268,7 @@ class FebioWriter {
     std::set<std::string> block_names;
     for (const Block& block : blocks_) {
       block_names.insert(block.name);
-      out_ << "    <Elements type=\"" << block.type << "\" name=\"" << escaped(block.name)
+      out_ << "    <Elements type=\"" << block.type << "\" name=\"" << xml_escape(block.name)
            << "\">\n";
       for (int e : block.shells) {
         const ShellElement& shell = mesh_.shells[e];
@@ -302,16 +280,16 @@ class FebioWriter {
     }
     for (const auto& [name, members] : mesh_.node_sets) {
       if (members.empty()) continue;
-      out_ << "    <NodeSet name=\"" << escaped(name) << "\">" << id_list(members)
+      out_ << "    <NodeSet name=\"" << xml_escape(name) << "\">" << id_list(members)
            << "</NodeSet>\n";
     }
     for (const auto& [name, members] : mesh_.shell_sets) {
       if (members.empty() || block_names.count(name)) continue;
-      out_ << "    <ElementSet name=\"" << escaped(name) << "\">" << id_list(sorted(members))
+      out_ << "    <ElementSet name=\"" << xml_escape(name) << "\">" << id_list(sorted(members))
            << "</ElementSet>\n";
     }
     for (const auto& [name, shells] : surfaces_) {
-      out_ << "    <Surface name=\"" << escaped(name) << "\">\n";
+      out_ << "    <Surface name=\"" << xml_escape(name) << "\">\n";
       for (std::size_t k = 0; k < shells.size(); ++k) {
         const ShellElement& shell = mesh_.shells[shells[k]];
         const char* tag = shell.is_quad() ? "quad4" : "tri3";
@@ -322,12 +300,12 @@ class FebioWriter {
       out_ << "    </Surface>\n";
     }
     if (model_.contact.enabled)
-      out_ << "    <SurfacePair name=\"contact\">\n      <primary>" << escaped(primary_)
-           << "</primary>\n      <secondary>" << escaped(secondary_)
+      out_ << "    <SurfacePair name=\"contact\">\n      <primary>" << xml_escape(primary_)
+           << "</primary>\n      <secondary>" << xml_escape(secondary_)
            << "</secondary>\n    </SurfacePair>\n";
     if (!mesh_.springs.empty()) {
       auto discrete_set = [&](const std::string& name, const std::vector<int>& springs) {
-        out_ << "    <DiscreteSet name=\"" << escaped(name) << "\">\n";
+        out_ << "    <DiscreteSet name=\"" << xml_escape(name) << "\">\n";
         for (int s : springs)
           out_ << "      <delem>" << mesh_.springs[s][0] + 1 << "," << mesh_.springs[s][1] + 1
                << "</delem>\n";
@@ -346,7 +324,7 @@ class FebioWriter {
     if (blocks_.empty()) return;
     out_ << "  <MeshDomains>\n";
     for (const Block& block : blocks_)
-      out_ << "    <ShellDomain name=\"" << escaped(block.name) << "\" mat=\"leaflet\">\n"
+      out_ << "    <ShellDomain name=\"" << xml_escape(block.name) << "\" mat=\"leaflet\">\n"
            << "      <shell_thickness>" << number(model_.thickness) << "</shell_thickness>\n"
            << "    </ShellDomain>\n";
     out_ << "  </MeshDomains>\n";
@@ -358,7 +336,7 @@ class FebioWriter {
     const char* const dofs[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < model_.boundaries.size(); ++k) {
       const BoundarySpec& b = model_.boundaries[k];
-      const std::string name = escaped(b.node_set);
+      const std::string name = xml_escape(b.node_set);
       if (b.curve.empty()) {
         out_ << "    <bc name=\"fixed_" << name << "\" node_set=\"" << name
              << "\" type=\"zero displacement\">\n";
@@ -385,7 +363,7 @@ class FebioWriter {
     const PressureSpec& p = *model_.pressure;
     const double value = (p.reverse ? 1.0 : -1.0) * p.value_kpa / 1000.0;
     out_ << "  <Loads>\n    <surface_load name=\"pressure\" type=\"pressure\" surface=\""
-         << escaped(pressure_surface_) << "\">\n      <pressure lc=\""
+         << xml_escape(pressure_surface_) << "\">\n      <pressure lc=\""
          << curve(p.curve, "pressure.curve") << "\">" << parameter(value) << "</pressure>\n"
          << "      <symmetric_stiffness>1</symmetric_stiffness>\n      <linear>0</linear>\n"
          << "      <shell_bottom>0</shell_bottom>\n    </surface_load>\n  </Loads>\n";
@@ -409,7 +387,7 @@ class FebioWriter {
     for (std::size_t k = 0; k < model_.springs.size(); ++k) {
       const SpringSpec& s = model_.springs[k];
       const std::string set = s.spring_set.empty() ? all_springs_name_ : s.spring_set;
-      out_ << "    <discrete_material id=\"" << k + 1 << "\" name=\"" << escaped(set) << "\" ";
+      out_ << "    <discrete_material id=\"" << k + 1 << "\" name=\"" << xml_escape(set) << "\" ";
       if (s.law == "linear") {
         out_ << "type=\"linear spring\">\n      <E>" << number(s.stiffness) << "</E>\n";
       } else if (s.law == "tension-only") {
@@ -430,7 +408,8 @@ class FebioWriter {
     for (std::size_t k = 0; k < model_.springs.size(); ++k) {
       const std::string set =
           model_.springs[k].spring_set.empty() ? all_springs_name_ : model_.springs[k].spring_set;
-      out_ << "    <discrete dmat=\"" << k + 1 << "\" discrete_set=\"" << escaped(set) << "\"/>\n";
+      out_ << "    <discrete dmat=\"" << k + 1 << "\" discrete_set=\"" << xml_escape(set)
+           << "\"/>\n";
     }
     out_ << "  </Discrete>\n";
   }
@@ -439,7 +418,8 @@ class FebioWriter {
     out_ << "  <LoadData>\n";
     for (const CurveSpec& c : curves_) {
       out_ << "    <load_controller id=\"" << curve_id_.at(c.name) << "\" name=\""
-           << escaped(c.name) << "\" type=\"loadcurve\">\n      <interpolate>LINEAR</interpolate>\n"
+           << xml_escape(c.name)
+           << "\" type=\"loadcurve\">\n      <interpolate>LINEAR</interpolate>\n"
            << "      <extend>CONSTANT</extend>\n      <points>\n";
       for (const auto& [t, v] : c.points)
         out_ << "        <pt>" << number(t) << "," << number(v) << "</pt>\n";

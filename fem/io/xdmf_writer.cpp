@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "fem/io/xml_document.hpp"
+
 namespace valveplan::fem {
 namespace {
 
@@ -77,33 +79,6 @@ void write_reference_grids(std::ostream& out, const Mesh& mesh, const std::vecto
 }
 
 }  // namespace
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string make_xdmf(const Mesh& mesh, const ResultLayout& layout,
                       const std::string& h5_file_name) {

@@ -17,7 +17,4 @@ namespace valveplan::fem {
 std::string make_xdmf(const Mesh& mesh, const ResultLayout& layout,
                       const std::string& h5_file_name);
 
-/// Escapes &, <, >, " and ' for use in XML text and attribute values.
-std::string xml_escape(const std::string& text);
-
 }  // namespace valveplan::fem

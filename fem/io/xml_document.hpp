@@ -61,4 +61,8 @@ std::optional<std::string> xml_attribute(const pugi::xml_node& element, const ch
 /// Reads a whole file into a string. Throws InputError(file, 0, "cannot open ...").
 std::string read_file_text(const std::string& file);
 
+/// Escapes &, <, >, " and ' for use in XML text and attribute values (the writers of XML
+/// formats: FEBio, XDMF).
+std::string xml_escape(const std::string& text);
+
 }  // namespace valveplan::fem

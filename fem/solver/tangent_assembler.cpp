@@ -32,6 +32,48 @@ void take_pattern(const SparseMatrix& pattern, SparseMatrix* matrix) {
   std::fill(matrix->valuePtr(), matrix->valuePtr() + nonzeros, 0.0);
 }
 
+// Builds a compressed-column pattern one column at a time: the rows offered for the
+// current column (any order, repeats allowed) become its distinct rows in increasing order
+// when the column is closed; slot(i) is then where row i's entry of that column sits.
+class ColumnPatternBuilder {
+ public:
+  ColumnPatternBuilder(int size, size_t capacity)
+      : outer_(size + 1, 0), last_column_(size, -1), position_(size, 0) {
+    inner_.reserve(capacity);  // an upper bound; pages never written cost nothing
+  }
+  void offer(int row) {
+    if (last_column_[row] == column_) return;
+    last_column_[row] = column_;
+    rows_.push_back(row);
+  }
+  void close_column() {
+    std::sort(rows_.begin(), rows_.end());
+    for (const int i : rows_) {
+      position_[i] = static_cast<int>(inner_.size());
+      inner_.push_back(i);
+    }
+    rows_.clear();
+    outer_[++column_] = static_cast<int>(inner_.size());
+  }
+  int slot(int row) const { return position_[row]; }
+  // The pattern of the closed columns, with zero values.
+  void write(SparseMatrix* pattern) const {
+    const int n = static_cast<int>(outer_.size()) - 1;
+    pattern->resize(n, n);
+    pattern->resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
+    std::copy(outer_.begin(), outer_.end(), pattern->outerIndexPtr());
+    std::copy(inner_.begin(), inner_.end(), pattern->innerIndexPtr());
+    std::fill(pattern->valuePtr(), pattern->valuePtr() + inner_.size(), 0.0);
+  }
+
+ private:
+  std::vector<int> outer_, inner_;
+  std::vector<int> last_column_;  // column in which row i was last offered
+  std::vector<int> position_;     // slot of row i in the last closed column
+  std::vector<int> rows_;
+  int column_ = 0;
+};
+
 }  // namespace
 
 void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count) {
@@ -55,36 +97,17 @@ void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_coun
     const int i = free_index[t.row()], j = free_index[t.col()];
     if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
   }
-  std::vector<int> outer(free_count + 1, 0), inner;
-  inner.reserve(column_begin.back());            // an upper bound; pages never written cost nothing
-  std::vector<int> last_column(free_count, -1);  // column in which row i was last seen
-  std::vector<int> position(free_count, 0);      // slot of row i in the current column
-  std::vector<int> rows;
+  ColumnPatternBuilder builder(free_count, column_begin.back());
   for (int j = 0; j < free_count; ++j) {
-    rows.clear();
-    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
-      const int i = free_index[triplets_[by_column[p]].row()];
-      if (last_column[i] != j) {
-        last_column[i] = j;
-        rows.push_back(i);
-      }
-    }
-    std::sort(rows.begin(), rows.end());
-    for (const int i : rows) {
-      position[i] = static_cast<int>(inner.size());
-      inner.push_back(i);
-    }
-    outer[j + 1] = static_cast<int>(inner.size());
+    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p)
+      builder.offer(free_index[triplets_[by_column[p]].row()]);
+    builder.close_column();
     for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
       const size_t k = by_column[p];
-      slots_[k] = position[free_index[triplets_[k].row()]];
+      slots_[k] = builder.slot(free_index[triplets_[k].row()]);
     }
   }
-  pattern_.resize(free_count, free_count);
-  pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), pattern_.innerIndexPtr());
-  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + inner.size(), 0.0);
+  builder.write(&pattern_);
   free_count_ = free_count;
 }
 
@@ -145,38 +168,23 @@ void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms
   // Column by column: the distinct free rows of the touching blocks, in order, then the
   // slot of every value of those blocks in this column.
   plan_slots_.assign(block_first.back(), -1);
-  std::vector<int> outer(free_count + 1, 0), inner;
-  inner.reserve(block_first.back());  // an upper bound; pages never written cost nothing
-  std::vector<int> last_column(free_count, -1), position(free_count, 0), rows;
+  ColumnPatternBuilder builder(free_count, block_first.back());
   for (int j = 0; j < free_count; ++j) {
-    rows.clear();
     for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
       const int b = incidence[q].block;
       for (size_t p = blocks.offsets[b]; p < blocks.offsets[b + 1]; ++p)
-        if (const int i = free_of(blocks.dofs[p]); i >= 0 && last_column[i] != j) {
-          last_column[i] = j;
-          rows.push_back(i);
-        }
+        if (const int i = free_of(blocks.dofs[p]); i >= 0) builder.offer(i);
     }
-    std::sort(rows.begin(), rows.end());
-    for (const int i : rows) {
-      position[i] = static_cast<int>(inner.size());
-      inner.push_back(i);
-    }
-    outer[j + 1] = static_cast<int>(inner.size());
+    builder.close_column();
     for (size_t q = incidence_begin[j]; q < incidence_begin[j + 1]; ++q) {
       const int b = incidence[q].block;
       const size_t begin = blocks.offsets[b], m = blocks.offsets[b + 1] - begin;
       int* slot = plan_slots_.data() + block_first[b] + incidence[q].column * m;
       for (size_t r = 0; r < m; ++r)
-        if (const int i = free_of(blocks.dofs[begin + r]); i >= 0) slot[r] = position[i];
+        if (const int i = free_of(blocks.dofs[begin + r]); i >= 0) slot[r] = builder.slot(i);
     }
   }
-  plan_pattern_.resize(free_count, free_count);
-  plan_pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), plan_pattern_.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), plan_pattern_.innerIndexPtr());
-  std::fill(plan_pattern_.valuePtr(), plan_pattern_.valuePtr() + inner.size(), 0.0);
+  builder.write(&plan_pattern_);
   plan_terms_.clear();
   for (const Contribution& c : terms) plan_terms_.push_back(c.term);
   plan_free_index_ = free_index;
