@@ -93,6 +93,19 @@ TEST(FebioWriter, ReadsBackToTheSameMeshAndSets) {
   EXPECT_DOUBLE_EQ(law.slack, 2.0);
 }
 
+// Set names go into attributes escaped (xml_escape: & < > " '), and read back unchanged.
+TEST(FebioWriter, NamesWithXmlSpecialCharactersReadBack) {
+  Mesh mesh = mixed_mesh();
+  const std::string name = "P2 'a' <&> \"b\"";
+  mesh.node_sets[name] = {0, 2};
+  std::ostringstream out;
+  write_febio(mesh, FebioExport{}, out);
+  EXPECT_NE(out.str().find("<NodeSet name=\"P2 &apos;a&apos; &lt;&amp;&gt; &quot;b&quot;\">"),
+            std::string::npos);
+  const FebioMesh read = parse_febio(out.str(), "names.feb");
+  EXPECT_EQ(read.source.mesh.node_sets.at(name), (std::vector<int>{0, 2}));
+}
+
 TEST(FebioWriter, BlocksWithoutAMatchingSetAddSets) {
   Mesh mesh = mixed_mesh();
   mesh.shell_sets.erase("left");
