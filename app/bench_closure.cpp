@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "app/timing_report.hpp"
@@ -133,6 +134,20 @@ int main(int argc, char** argv) {
                                         .to_local(x.segment<3>(3 * valve.mesh.shells[e].nodes[k]))
                                         .z());
     std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
+    // Leaflet shells through each other (or themselves): where, by shell set.
+    std::printf("    crossing shell pairs: %zu (%.3f s)\n", m.crossings.size(), m.crossings_seconds);
+    auto sets_of = [&](int shell) {
+      std::string names;
+      for (const auto& [name, shells] : valve.mesh.shell_sets)
+        if (name != "leaflets" && std::find(shells.begin(), shells.end(), shell) != shells.end())
+          names += (names.empty() ? "" : ",") + name;
+      return names;
+    };
+    std::map<std::string, int> crossing_sets;
+    for (const ShellIntersection& pair : m.crossings)
+      ++crossing_sets[sets_of(pair.first) + " x " + sets_of(pair.second)];
+    for (const auto& [names, count] : crossing_sets)
+      std::printf("      %d %s\n", count, names.c_str());
     // CA with a pressure threshold: how much of it is the force law's tail (the pressed
     // zone versus points 0.3-0.5 mm from a partner), for judging its mesh convergence.
     ModelBuild build = build_model(scenario, valve.mesh);

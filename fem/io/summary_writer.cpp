@@ -65,6 +65,8 @@ nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& s
                           {"e1", regional_json(metrics.first_principal_strain)},
                           {"s1_kpa", regional_json(metrics.first_principal_stress_kpa)},
                           {"seconds", metrics.statistics_seconds}}},
+          {"crossing_shell_pairs", {{"count", metrics.crossings.size()},
+                                    {"seconds", metrics.crossings_seconds}}},
           {"e1_p95", number_or_null(metrics.e1_p95)},
           {"s1_p95_kpa", number_or_null(metrics.s1_p95_kpa)}};
 }
@@ -127,6 +129,8 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
         final_metrics ? json(final_metrics->contact.area_cm2) : json(nullptr);
     summary["e1_p95"] = final_metrics ? json(final_metrics->e1_p95) : json(nullptr);
     summary["s1_p95_kpa"] = final_metrics ? json(final_metrics->s1_p95_kpa) : json(nullptr);
+    summary["crossing_shell_pairs"] =
+        final_metrics ? json(final_metrics->crossings.size()) : json(nullptr);
     json per_state = json::array();
     for (size_t k = 0; k < result.metrics.size(); ++k)
       per_state.push_back(metrics_json(result.metrics[k], scenario.metrics,

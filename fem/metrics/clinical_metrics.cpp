@@ -60,6 +60,10 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
                                                     p95)
                                  .all.percentile_value;
   metrics.statistics_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  metrics.crossings = shell_intersections(mesh, x, options.leaflet_shells);
+  metrics.crossings_seconds = seconds_since(start);
   return metrics;
 }
 

@@ -1,7 +1,8 @@
 // The clinical metrics of one converged valve state (DESIGN.md §5), in one call: ROA by
 // shrink-wrap and ray casting from the annulus loop, CA from the leaflet-leaflet contact
 // tractions with its per-element map, and the E1 / S1 statistics (percentile, mean, max)
-// over the leaflets and per region. Each metric is timed (the benchmark reports them).
+// over the leaflets and per region, and the leaflet shells that cross each other (a check of
+// the state). Each is timed (the benchmark reports them).
 #pragma once
 
 #include <map>
@@ -12,6 +13,7 @@
 #include "fem/metrics/contact_area_map.hpp"
 #include "fem/metrics/field_statistics.hpp"
 #include "fem/metrics/regurgitant_orifice_area.hpp"
+#include "fem/metrics/surface_intersections.hpp"
 
 namespace valveplan::fem {
 
@@ -30,11 +32,16 @@ struct ClinicalMetrics {
   ContactAreaResult contact;           ///< CA (both faces) and the per-element map
   RegionalSummary first_principal_strain;      ///< E1 [-] at the options' percentile
   RegionalSummary first_principal_stress_kpa;  ///< S1 [kPa]
+  /// Pairs of leaflet shells whose surfaces cross (a leaflet through another or itself):
+  /// not a clinical metric but a check of the state the others are read from; empty when
+  /// the contact held (fem/metrics/surface_intersections.hpp).
+  std::vector<ShellIntersection> crossings;
   double e1_p95 = 0.0;      ///< 95th percentile of E1 over the leaflets [-]
   double s1_p95_kpa = 0.0;  ///< 95th percentile of S1 [kPa]
   double roa_seconds = 0.0;
   double contact_seconds = 0.0;
   double statistics_seconds = 0.0;
+  double crossings_seconds = 0.0;
 };
 
 /// The metrics at state x (3 DOFs per mesh node first). `stress_kpa` and `strain` hold S1

@@ -419,6 +419,20 @@ TEST_F(ResultWriterTest, SummaryHoldsStatusStepsAndDisplacementPerSet) {
   EXPECT_FALSE(summary["version"].get<std::string>().empty());
 }
 
+TEST_F(ResultWriterTest, SummaryCountsCrossingLeafletShells) {
+  scenario_.metrics.enabled = true;
+  ClinicalMetrics metrics;
+  metrics.roa.area_cm2 = 0.25;
+  metrics.crossings = {{0, 2}, {1, 2}};
+  result_.metrics = {ClinicalMetrics{}, metrics};
+  const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
+  EXPECT_EQ(summary["crossing_shell_pairs"], 2);  // the final state's
+  EXPECT_DOUBLE_EQ(summary["roa_cm2"].get<double>(), 0.25);
+  ASSERT_EQ(summary["metrics"].size(), 2u);
+  EXPECT_EQ(summary["metrics"][0]["crossing_shell_pairs"]["count"], 0);
+  EXPECT_EQ(summary["metrics"][1]["crossing_shell_pairs"]["count"], 2);
+}
+
 TEST_F(ResultWriterTest, SummaryUsesTheReportedSetsOnly) {
   scenario_.report_node_sets = {"annulus"};
   const nlohmann::json summary = make_summary(scenario_, mesh_, result_);

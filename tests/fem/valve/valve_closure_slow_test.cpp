@@ -1,8 +1,10 @@
 // Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium and leak (ROA above the paper's severity threshold / 0.2 cm^2);
-// P2 billows above the annular plane; no leaflet passes through another (every contact
-// pair stays apart); and the same valve written as .feb, .inp and .vtk and read back
+// P2 billows above the annular plane; every contact pair stays apart (the barrier holds
+// where pairs interact; that is not "no leaflet passes through another": the leaflet shells
+// crossing each other are counted and printed, not asserted, as they are not 0 yet, see the
+// README); and the same valve written as .feb, .inp and .vtk and read back
 // is in equilibrium at that state with the same metrics within 1 %. Slow: minutes.
 #include <gtest/gtest.h>
 
@@ -62,10 +64,10 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
 void print_closure(const char* name, const Closure& c) {
   const ClinicalMetrics& m = c.result.metrics.back();
   std::printf("%s: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
-              "above the annular plane, %d Newton iterations\n",
+              "above the annular plane, %d Newton iterations, %zu crossing shell pairs\n",
               name, m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
               highest_above_annulus(c, c.result.positions.back(), "P2"),
-              c.result.newton_iterations);
+              c.result.newton_iterations, m.crossings.size());
 }
 
 TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
@@ -78,7 +80,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
   EXPECT_GT(m.roa.area_cm2, 0.4);  // severe (the paper's threshold)
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
-  EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds: no leaflet passes through
+  EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
   EXPECT_GT(m.s1_p95_kpa, 50.0);
   EXPECT_LT(m.s1_p95_kpa, 2000.0);
 
@@ -144,7 +146,7 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   print_closure("normal", c);
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
-  EXPECT_GT(closest_pair(c, x), 0.05);  // no leaflet passes through another
+  EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
 }
 
 TEST(ValveClosureSlow, DilatedValveLeaks) {
