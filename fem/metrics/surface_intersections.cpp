@@ -85,7 +85,7 @@ std::vector<ShellIntersection> shell_intersections(const Mesh& mesh, const Vecto
   const SpatialHash hash(centroids, cell);
   for (int a = 0; a < static_cast<int>(geometry.size()); ++a) {
     const ShellGeometry& ga = geometry[a];
-    hash.for_each_within(ga.centroid, std::min(cell, ga.radius + largest_radius) * (1.0 + 1e-9),
+    hash.for_each_within(ga.centroid, (ga.radius + largest_radius) * (1.0 + 1e-9),
                          [&](int b, double squared) {
                            if (b == a) return;
                            const ShellGeometry& gb = geometry[b];
