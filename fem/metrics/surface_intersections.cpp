@@ -14,8 +14,7 @@ namespace {
 
 struct ShellGeometry {
   int shell = -1;
-  std::array<int, 4> nodes{-1, -1, -1, -1};
-  int node_count = 0;
+  ShellElement element;
   std::vector<TriangleCorners> triangles;  ///< one (tri3) or two (quad4, split 0-2)
   Vec3 centroid = Vec3::Zero();
   double radius = 0.0;  ///< largest corner distance from the centroid [mm]
@@ -36,9 +35,9 @@ bool triangles_cross(const TriangleCorners& a, const TriangleCorners& b) {
   return false;
 }
 
-bool share_node(const ShellGeometry& a, const ShellGeometry& b) {
-  for (int k = 0; k < a.node_count; ++k)
-    for (int l = 0; l < b.node_count; ++l)
+bool share_node(const ShellElement& a, const ShellElement& b) {
+  for (int k = 0; k < a.node_count(); ++k)
+    for (int l = 0; l < b.node_count(); ++l)
       if (a.nodes[k] == b.nodes[l]) return true;
   return false;
 }
@@ -56,21 +55,20 @@ std::vector<ShellIntersection> shell_intersections(const Mesh& mesh, const Vecto
   for (const int shell : list) {
     VP_CHECK(shell >= 0 && shell < static_cast<int>(mesh.shells.size()), "shell out of range");
     const ShellElement& element = mesh.shells[shell];
+    const int count = element.node_count();
     ShellGeometry g;
     g.shell = shell;
-    g.node_count = element.node_count();
+    g.element = element;
     std::array<Vec3, 4> corner;
-    for (int a = 0; a < g.node_count; ++a) {
-      g.nodes[a] = element.nodes[a];
+    for (int a = 0; a < count; ++a) {
       VP_CHECK(3 * element.nodes[a] + 2 < x.size(), "state shorter than the mesh");
       corner[a] = x.segment<3>(3 * element.nodes[a]);
       VP_CHECK(corner[a].allFinite(), "shell intersections at a non-finite state");
-      g.centroid += corner[a] / g.node_count;
+      g.centroid += corner[a] / count;
     }
     g.triangles.push_back({corner[0], corner[1], corner[2]});
-    if (g.node_count == 4) g.triangles.push_back({corner[0], corner[2], corner[3]});
-    for (int a = 0; a < g.node_count; ++a)
-      g.radius = std::max(g.radius, (corner[a] - g.centroid).norm());
+    if (count == 4) g.triangles.push_back({corner[0], corner[2], corner[3]});
+    for (int a = 0; a < count; ++a) g.radius = std::max(g.radius, (corner[a] - g.centroid).norm());
     largest_radius = std::max(largest_radius, g.radius);
     geometry.push_back(std::move(g));
   }
@@ -91,7 +89,7 @@ std::vector<ShellIntersection> shell_intersections(const Mesh& mesh, const Vecto
                            const ShellGeometry& gb = geometry[b];
                            if (ga.shell > gb.shell) return;  // each pair once
                            if (std::sqrt(squared) > ga.radius + gb.radius) return;
-                           if (share_node(ga, gb)) return;
+                           if (share_node(ga.element, gb.element)) return;
                            for (const TriangleCorners& ta : ga.triangles)
                              for (const TriangleCorners& tb : gb.triangles)
                                if (triangles_cross(ta, tb)) {

@@ -4,13 +4,15 @@
 // (a free edge poking through a face edge-on, a step that tunnelled between points); the
 // closest contact pair does not show that, the surfaces' intersection does.
 //
-// Each shell is split into triangles (a quad along its 0-2 diagonal, as the ROA's surface
-// is), and two shells that share no node intersect when an edge of a triangle of one
-// crosses a triangle of the other (segment-triangle test, Moller-Trumbore). Coplanar
-// overlaps (measure zero for moving sheets) are not reported. Candidate pairs come from a
-// hash grid over the shells' centroids with cell = twice the largest circumradius about
-// the centroid, so the cost is O(n) for a spread-out surface. Shells that share a node are
-// neighbours whose triangles touch at that node by construction, and are skipped.
+// Each shell is split into triangles (a quad along its 0-2 diagonal; the ROA's leaflet
+// surface, fem/metrics/leaflet_surface.hpp, splits along the shorter current diagonal, so a
+// warped quad's two triangulations differ by up to its warp height), and two shells that share no
+// node intersect when an edge of a triangle of one crosses a triangle of the other
+// (segment-triangle test, Moller-Trumbore). Coplanar overlaps (measure zero for moving sheets) are
+// not reported. Candidate pairs come from a hash grid over the shells' centroids with cell = twice
+// the largest circumradius about the centroid, so the cost is O(n) for a spread-out surface. Shells
+// that share a node are neighbours whose triangles touch at that node by construction, and are
+// skipped.
 #pragma once
 
 #include <vector>
