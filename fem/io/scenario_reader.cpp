@@ -136,6 +136,11 @@ ContactSpec read_contact(const TomlTableReader& table) {
                                    " is out of range: 0 (automatic), 2, 3 or 4");
     contact.quadrature = static_cast<int>(*order);
   }
+  contact.barrier = table.boolean("barrier").value_or(contact.barrier);
+  contact.barrier_distance =
+      table.real_in("barrier_distance", contact.barrier_distance, positive, "> 0 [mm]");
+  contact.barrier_stiffness =
+      table.real_in("barrier_stiffness", contact.barrier_stiffness, positive, "> 0 [N/mm]");
   return contact;
 }
 
@@ -461,7 +466,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     scenario.contact = read_contact(TomlTableReader(
         *table, "contact", file_name,
         {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol",
-         "quadrature"}));
+         "quadrature", "barrier", "barrier_distance", "barrier_stiffness"}));
 
   std::vector<const toml::table*> anchor_tables = root.tables("anchor");
   for (size_t i = 0; i < anchor_tables.size(); ++i)

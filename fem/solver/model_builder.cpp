@@ -1,6 +1,7 @@
 // Building a Model from a Scenario (see the header). Units: the scenario's kPa become MPa.
 #include "fem/solver/model_builder.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "fem/core/check.hpp"
@@ -113,6 +114,18 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
     contact->update_state(mesh.reference_positions());
     build.contact = contact;
     model.add_term(contact, 1.0, -1, contact_group);
+    if (c.barrier) {
+      SurfaceBarrierParameters barrier;
+      barrier.distance = c.barrier_distance;
+      barrier.stiffness = c.barrier_stiffness;
+      std::vector<int> shells;
+      for (const auto& surface : surfaces) shells.insert(shells.end(), surface.begin(), surface.end());
+      std::sort(shells.begin(), shells.end());
+      shells.erase(std::unique(shells.begin(), shells.end()), shells.end());
+      auto term = std::make_shared<SurfaceBarrierTerm>(mesh, shells, barrier);
+      build.barrier = term;
+      model.add_term(term, 1.0, -1, contact_group);
+    }
   }
 
   std::vector<Model::DofConstraint> constraints;

@@ -26,6 +26,7 @@ std::vector<TermCase> bending_term_cases();
 std::vector<TermCase> spring_term_cases();
 std::vector<TermCase> pressure_term_cases();
 std::vector<TermCase> contact_term_cases();
+std::vector<TermCase> surface_barrier_term_cases();
 std::vector<TermCase> inertia_term_cases();
 
 /// gtest prints a case by its name.

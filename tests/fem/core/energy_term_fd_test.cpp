@@ -89,6 +89,7 @@ TEST(EnergyTermFdCoverage, EveryTermFamilyHasCases) {
   EXPECT_FALSE(spring_term_cases().empty());
   EXPECT_FALSE(pressure_term_cases().empty());
   EXPECT_FALSE(contact_term_cases().empty());
+  EXPECT_FALSE(surface_barrier_term_cases().empty());
   EXPECT_FALSE(inertia_term_cases().empty());
 }
 

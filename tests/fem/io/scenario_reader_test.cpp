@@ -60,6 +60,9 @@ p = 3
 r_in = 0.1
 r_out = 0.4
 w_tol = 0.5
+barrier = false
+barrier_distance = 0.05
+barrier_stiffness = 0.2
 
 [[step]]
 name = "systole"
@@ -132,6 +135,9 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
   EXPECT_DOUBLE_EQ(s.contact.r_in, 0.1);
   EXPECT_DOUBLE_EQ(s.contact.r_out, 0.4);
   EXPECT_DOUBLE_EQ(s.contact.w_tol, 0.5);
+  EXPECT_FALSE(s.contact.barrier);
+  EXPECT_DOUBLE_EQ(s.contact.barrier_distance, 0.05);
+  EXPECT_DOUBLE_EQ(s.contact.barrier_stiffness, 0.2);
 
   ASSERT_EQ(s.steps.size(), 2u);
   EXPECT_EQ(s.steps[0].name, "systole");
@@ -333,6 +339,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"WrongBooleanType", "[material]\nbending = 1\n", "material.bending",
                     "expected a boolean"},
         BadScenario{"WtolOutOfRange", "[contact]\nw_tol = 1.5\n", "contact.w_tol", "in [0, 1]"},
+        BadScenario{"BarrierDistanceZero", "[contact]\nbarrier_distance = 0\n",
+                    "contact.barrier_distance", "> 0"},
+        BadScenario{"BarrierStiffnessNegative", "[contact]\nbarrier_stiffness = -1\n",
+                    "contact.barrier_stiffness", "> 0"},
         BadScenario{"OutputSetListedTwice", "[output]\nnode_sets = [\"a\", \"a\"]\n",
                     "output.node_sets", "listed twice"},
         BadScenario{"MeshAndValve", "mesh = \"m.inp\"\nvalve = \"builtin:normal\"\n", "valve",

@@ -1,10 +1,10 @@
 // Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium and leak (ROA above the paper's severity threshold / 0.2 cm^2);
-// P2 billows above the annular plane; every contact pair stays apart (the barrier holds
-// where pairs interact; that is not "no leaflet passes through another": the leaflet shells
-// crossing each other are counted and printed, not asserted, as they are not 0 yet, see the
-// README); and the same valve written as .feb, .inp and .vtk and read back
+// P2 billows above the annular plane; no leaflet passes through another or through itself
+// (no pair of leaflet shells crosses, fem/metrics/surface_intersections.hpp, and every
+// interacting contact pair stays apart); and the same valve written as .feb, .inp and .vtk
+// and read back
 // is in equilibrium at that state with the same metrics within 1 %. Slow: minutes.
 #include <gtest/gtest.h>
 
@@ -81,6 +81,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumThatLeaksWithP2Billowing) {
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
+  EXPECT_EQ(m.crossings.size(), 0u);    // no leaflet passes through another
   EXPECT_GT(m.s1_p95_kpa, 50.0);
   EXPECT_LT(m.s1_p95_kpa, 2000.0);
 
@@ -147,6 +148,7 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
+  EXPECT_EQ(m.crossings.size(), 0u);    // no leaflet passes through another
 }
 
 TEST(ValveClosureSlow, DilatedValveLeaks) {
@@ -156,6 +158,7 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   print_closure("dilated", c);
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
+  EXPECT_EQ(m.crossings.size(), 0u);
 }
 
 }  // namespace

@@ -1,0 +1,207 @@
+// The surface barrier term (see the header).
+#include "fem/terms/surface_barrier_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "fem/core/check.hpp"
+#include "fem/terms/box_overlaps.hpp"
+#include "fem/terms/primitive_distance.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+bool shares_node(const std::array<int, 4>& nodes, int first_count) {
+  for (int i = 0; i < first_count; ++i)
+    for (int j = first_count; j < 4; ++j)
+      if (nodes[i] == nodes[j]) return true;
+  return false;
+}
+
+PrimitiveDistance pair_distance(const std::array<Vec3, 4>& y, bool edge_edge, bool derivatives) {
+  return edge_edge ? edge_edge_distance(y[0], y[1], y[2], y[3], derivatives)
+                   : point_triangle_distance(y[0], y[1], y[2], y[3], derivatives);
+}
+
+std::array<Vec3, 4> gather(const VectorXd& x, const std::array<int, 4>& nodes) {
+  return {node_position(x, nodes[0]), node_position(x, nodes[1]), node_position(x, nodes[2]),
+          node_position(x, nodes[3])};
+}
+
+/// Conservative advancement along y(t) = y0 + t dy, t in [0, 1], for one pair: the first t
+/// (from below, to within 10 % of the target) at which its distance may reach `target`, or 1.
+double advance(const std::array<Vec3, 4>& y0, const std::array<Vec3, 4>& dy, bool edge_edge,
+               double d0, double target) {
+  const Vec3 mean = 0.25 * (dy[0] + dy[1] + dy[2] + dy[3]);
+  const int split = edge_edge ? 2 : 1;  // first primitive's points are [0, split)
+  double first = 0.0, second = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const double speed = (dy[k] - mean).norm();
+    if (k < split)
+      first = std::max(first, speed);
+    else
+      second = std::max(second, speed);
+  }
+  const double bound = first + second;  // >= |d'(t)|
+  double t = 0.0, d = d0;
+  for (int iteration = 0; iteration < 128; ++iteration) {
+    if (d - target >= bound * (1.0 - t)) return 1.0;  // cannot reach the target before t = 1
+    t += (d - target) / bound;
+    std::array<Vec3, 4> y;
+    for (int k = 0; k < 4; ++k) y[k] = y0[k] + t * dy[k];
+    d = std::sqrt(pair_distance(y, edge_edge, false).squared);
+    if (d - target <= 0.1 * target) return t;
+  }
+  return t;
+}
+
+}  // namespace
+
+SurfaceBarrierTerm::SurfaceBarrierTerm(const Mesh& mesh, const std::vector<int>& shells,
+                                       const SurfaceBarrierParameters& parameters)
+    : parameters_(parameters),
+      mesh_node_count_(mesh.node_count()),
+      reference_(mesh.reference_positions()) {
+  parameters_.validate();
+  std::set<int> vertices;
+  std::set<std::array<int, 2>> edges;
+  auto add_triangle = [&](int a, int b, int c) {
+    triangles_.push_back({a, b, c});
+    for (auto [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
+      edges.insert({std::min(p, q), std::max(p, q)});
+  };
+  for (int s : shells) {
+    VP_CHECK(s >= 0 && s < static_cast<int>(mesh.shells.size()), "unknown shell index");
+    const ShellElement& shell = mesh.shells[s];
+    for (int a = 0; a < shell.node_count(); ++a) {
+      VP_CHECK(shell.nodes[a] >= 0 && shell.nodes[a] < mesh.node_count(), "unknown shell node");
+      vertices.insert(shell.nodes[a]);
+    }
+    add_triangle(shell.nodes[0], shell.nodes[1], shell.nodes[2]);
+    if (shell.is_quad()) add_triangle(shell.nodes[0], shell.nodes[2], shell.nodes[3]);
+  }
+  vertices_.assign(vertices.begin(), vertices.end());
+  edges_.assign(edges.begin(), edges.end());
+}
+
+SurfaceBarrierParameters SurfaceBarrierTerm::pair_parameters(const std::array<int, 4>& nodes,
+                                                           bool edge_edge) const {
+  SurfaceBarrierParameters pair = parameters_;
+  const double reference = std::sqrt(pair_distance(gather(reference_, nodes), edge_edge, false).squared);
+  pair.distance = std::min(pair.distance, reference_distance_fraction * reference);
+  return pair;
+}
+
+void SurfaceBarrierTerm::check_size(const VectorXd& x) const {
+  VP_CHECK(x.size() >= 3 * mesh_node_count_, "state shorter than 3 x mesh nodes");
+}
+
+std::array<int, 4> SurfaceBarrierTerm::point_triangle_nodes(const std::array<int, 2>& pair) const {
+  const std::array<int, 3>& t = triangles_[pair[1]];
+  return {vertices_[pair[0]], t[0], t[1], t[2]};
+}
+
+std::array<int, 4> SurfaceBarrierTerm::edge_edge_nodes(const std::array<int, 2>& pair) const {
+  const std::array<int, 2>&e = edges_[pair[0]], &f = edges_[pair[1]];
+  return {e[0], e[1], f[0], f[1]};
+}
+
+SurfaceBarrierTerm::Candidates SurfaceBarrierTerm::candidates(
+    const std::vector<const VectorXd*>& frames, double margin) const {
+  auto box = [&](auto nodes) {
+    std::vector<Vec3> points;
+    for (const VectorXd* x : frames)
+      for (int n : nodes) points.push_back(node_position(*x, n));
+    return Box::around(points, margin);
+  };
+  std::vector<Box> vertex_boxes, triangle_boxes, edge_boxes;
+  vertex_boxes.reserve(vertices_.size());
+  for (int v : vertices_) vertex_boxes.push_back(box(std::array<int, 1>{v}));
+  triangle_boxes.reserve(triangles_.size());
+  for (const auto& t : triangles_) triangle_boxes.push_back(box(t));
+  edge_boxes.reserve(edges_.size());
+  for (const auto& e : edges_) edge_boxes.push_back(box(e));
+
+  Candidates result;
+  for (const auto& pair : overlapping_boxes(vertex_boxes, triangle_boxes))
+    if (!shares_node(point_triangle_nodes(pair), 1)) result.point_triangle.push_back(pair);
+  for (const auto& pair : overlapping_boxes(edge_boxes))
+    if (!shares_node(edge_edge_nodes(pair), 2)) result.edge_edge.push_back(pair);
+  return result;
+}
+
+double SurfaceBarrierTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const {
+  check_size(x);
+  const double dhat_squared = parameters_.distance * parameters_.distance;
+  const Candidates c = candidates({&x}, 0.5 * parameters_.distance);
+  double energy = 0.0;
+  auto visit = [&](const std::array<int, 4>& nodes, bool edge_edge) {
+    const std::array<Vec3, 4> y = gather(x, nodes);
+    const double squared = pair_distance(y, edge_edge, false).squared;
+    if (squared >= dhat_squared) return true;
+    const SurfaceBarrierParameters pair = pair_parameters(nodes, edge_edge);
+    if (squared >= pair.distance * pair.distance) return true;
+    const BarrierValue b = surface_barrier(pair, squared);
+    if (!std::isfinite(b.value)) return false;
+    energy += b.value;
+    if (grad == nullptr && hess == nullptr) return true;
+    const PrimitiveDistance pd = pair_distance(y, edge_edge, true);
+    const std::array<int, 12> dofs = node_dofs<4>(nodes);
+    if (grad != nullptr)
+      for (int k = 0; k < 12; ++k) (*grad)[dofs[k]] += b.first * pd.gradient[k];
+    if (hess != nullptr) {
+      const Mat12 local =
+          b.second * pd.gradient * pd.gradient.transpose() + b.first * pd.hessian;
+      scatter_hessian<12>(local, dofs, hess);
+    }
+    return true;
+  };
+  for (const auto& pair : c.point_triangle)
+    if (!visit(point_triangle_nodes(pair), false)) return std::numeric_limits<double>::infinity();
+  for (const auto& pair : c.edge_edge)
+    if (!visit(edge_edge_nodes(pair), true)) return std::numeric_limits<double>::infinity();
+  return energy;
+}
+
+double SurfaceBarrierTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
+  check_size(x0);
+  check_size(x1);
+  const Candidates c =
+      candidates({&x0, &x1}, 0.5 * step_distance_fraction * parameters_.distance);
+  double limit = 1.0;
+  auto visit = [&](const std::array<int, 4>& nodes, bool edge_edge) {
+    const std::array<Vec3, 4> y0 = gather(x0, nodes), y1 = gather(x1, nodes);
+    const double d0 = std::sqrt(pair_distance(y0, edge_edge, false).squared);
+    if (!(d0 > 0.0)) {
+      limit = 0.0;
+      return;
+    }
+    const double target =
+        step_distance_fraction * std::min(d0, pair_parameters(nodes, edge_edge).distance);
+    std::array<Vec3, 4> dy;
+    for (int k = 0; k < 4; ++k) dy[k] = y1[k] - y0[k];
+    limit = std::min(limit, advance(y0, dy, edge_edge, d0, target));
+  };
+  for (const auto& pair : c.point_triangle) visit(point_triangle_nodes(pair), false);
+  for (const auto& pair : c.edge_edge) visit(edge_edge_nodes(pair), true);
+  return limit;
+}
+
+std::vector<BarrierPair> SurfaceBarrierTerm::active_pairs(const VectorXd& x) const {
+  check_size(x);
+  const Candidates c = candidates({&x}, 0.5 * parameters_.distance);
+  std::vector<BarrierPair> pairs;
+  auto visit = [&](const std::array<int, 4>& nodes, bool edge_edge) {
+    const double squared = pair_distance(gather(x, nodes), edge_edge, false).squared;
+    if (squared >= parameters_.distance * parameters_.distance) return;
+    const double dhat = pair_parameters(nodes, edge_edge).distance;
+    if (squared < dhat * dhat) pairs.push_back({edge_edge, nodes, std::sqrt(squared), dhat});
+  };
+  for (const auto& pair : c.point_triangle) visit(point_triangle_nodes(pair), false);
+  for (const auto& pair : c.edge_edge) visit(edge_edge_nodes(pair), true);
+  return pairs;
+}
+
+}  // namespace valveplan::fem
