@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
+#include <map>
 
 #include "fem/core/check.hpp"
 #include "fem/terms/box_overlaps.hpp"
@@ -12,13 +12,6 @@
 
 namespace valveplan::fem {
 namespace {
-
-bool shares_node(const std::array<int, 4>& nodes, int first_count) {
-  for (int i = 0; i < first_count; ++i)
-    for (int j = first_count; j < 4; ++j)
-      if (nodes[i] == nodes[j]) return true;
-  return false;
-}
 
 PrimitiveDistance pair_distance(const std::array<Vec3, 4>& y, bool edge_edge, bool derivatives) {
   return edge_edge ? edge_edge_distance(y[0], y[1], y[2], y[3], derivatives)
@@ -65,25 +58,62 @@ SurfaceBarrierTerm::SurfaceBarrierTerm(const Mesh& mesh, const std::vector<int>&
       mesh_node_count_(mesh.node_count()),
       reference_(mesh.reference_positions()) {
   parameters_.validate();
-  std::set<int> vertices;
-  std::set<std::array<int, 2>> edges;
-  auto add_triangle = [&](int a, int b, int c) {
+  std::map<int, std::vector<int>> shells_of_node;  // mesh node -> local shells holding it
+  std::map<std::array<int, 2>, std::array<int, 2>> edges;  // edge -> its (up to 2) shells
+  auto add_triangle = [&](int local, int a, int b, int c) {
     triangles_.push_back({a, b, c});
-    for (auto [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
-      edges.insert({std::min(p, q), std::max(p, q)});
+    triangle_shell_.push_back(local);
+    for (auto [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+      auto [it, added] = edges.try_emplace({std::min(p, q), std::max(p, q)}, std::array{-1, -1});
+      std::array<int, 2>& holders = it->second;
+      if (holders[0] != local && holders[1] != local) holders[holders[0] < 0 ? 0 : 1] = local;
+    }
   };
-  for (int s : shells) {
+  for (int local = 0; local < static_cast<int>(shells.size()); ++local) {
+    const int s = shells[local];
     VP_CHECK(s >= 0 && s < static_cast<int>(mesh.shells.size()), "unknown shell index");
     const ShellElement& shell = mesh.shells[s];
     for (int a = 0; a < shell.node_count(); ++a) {
       VP_CHECK(shell.nodes[a] >= 0 && shell.nodes[a] < mesh.node_count(), "unknown shell node");
-      vertices.insert(shell.nodes[a]);
+      shells_of_node[shell.nodes[a]].push_back(local);
     }
-    add_triangle(shell.nodes[0], shell.nodes[1], shell.nodes[2]);
-    if (shell.is_quad()) add_triangle(shell.nodes[0], shell.nodes[2], shell.nodes[3]);
+    add_triangle(local, shell.nodes[0], shell.nodes[1], shell.nodes[2]);
+    if (shell.is_quad()) add_triangle(local, shell.nodes[0], shell.nodes[2], shell.nodes[3]);
   }
-  vertices_.assign(vertices.begin(), vertices.end());
-  edges_.assign(edges.begin(), edges.end());
+  for (const auto& [node, holders] : shells_of_node) {
+    vertices_.push_back(node);
+    vertex_shells_.push_back(holders);
+  }
+  for (const auto& [edge, holders] : edges) {
+    edges_.push_back(edge);
+    edge_shells_.push_back(holders);
+  }
+  // Shells sharing a node with each shell (itself included), sorted.
+  neighbours_.resize(shells.size());
+  for (const auto& [node, holders] : shells_of_node)
+    for (int a : holders) neighbours_[a].insert(neighbours_[a].end(), holders.begin(), holders.end());
+  for (std::vector<int>& list : neighbours_) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+}
+
+bool SurfaceBarrierTerm::adjacent(int first_shell, int second_shell) const {
+  const std::vector<int>& list = neighbours_[first_shell];
+  return std::binary_search(list.begin(), list.end(), second_shell);
+}
+
+bool SurfaceBarrierTerm::excluded_point_triangle(const std::array<int, 2>& pair) const {
+  for (int s : vertex_shells_[pair[0]])
+    if (adjacent(triangle_shell_[pair[1]], s)) return true;
+  return false;
+}
+
+bool SurfaceBarrierTerm::excluded_edge_edge(const std::array<int, 2>& pair) const {
+  for (int a : edge_shells_[pair[0]])
+    for (int b : edge_shells_[pair[1]])
+      if (a >= 0 && b >= 0 && adjacent(a, b)) return true;
+  return false;
 }
 
 SurfaceBarrierParameters SurfaceBarrierTerm::pair_parameters(const std::array<int, 4>& nodes,
@@ -126,9 +156,9 @@ SurfaceBarrierTerm::Candidates SurfaceBarrierTerm::candidates(
 
   Candidates result;
   for (const auto& pair : overlapping_boxes(vertex_boxes, triangle_boxes))
-    if (!shares_node(point_triangle_nodes(pair), 1)) result.point_triangle.push_back(pair);
+    if (!excluded_point_triangle(pair)) result.point_triangle.push_back(pair);
   for (const auto& pair : overlapping_boxes(edge_boxes))
-    if (!shares_node(edge_edge_nodes(pair), 2)) result.edge_edge.push_back(pair);
+    if (!excluded_edge_edge(pair)) result.edge_edge.push_back(pair);
   return result;
 }
 

@@ -3,9 +3,13 @@
 // surface_barrier.hpp). The surface is the shells' triangulation (quads split along their
 // 0-2 diagonal, as the crossing check fem/metrics/surface_intersections.hpp), and
 //   E(x) = sum_{point-triangle pairs} psi(d_PT) + sum_{edge-edge pairs} psi(d_EE),
-// over every mesh node of the shells against every triangle not incident to it and every
-// edge (diagonals included) against every edge sharing no node with it, d from
-// fem/terms/primitive_distance.hpp. Two sheets that touch first touch in one of these two
+// over every mesh node of the shells against every triangle and every edge (diagonals
+// included) against every edge, d from fem/terms/primitive_distance.hpp, except pairs
+// whose shells share a node (some shell holding the node or edge shares a node with the
+// triangle's or edge's shell): the contact's exclusion rule 1, and exactly the pairs of
+// shells the crossing check (fem/metrics/surface_intersections.hpp) leaves out. So a
+// sliver quad's corner never pushes on its own diagonal, and the barrier keeps apart what
+// the check would report. Two sheets that touch first touch in one of these two
 // ways, so a step along which every pair keeps d > 0 cannot make them cross.
 //
 // max_step is the continuous collision test: along x0 -> x1 every point moves linearly, and
@@ -79,7 +83,7 @@ class SurfaceBarrierTerm final : public EnergyTerm {
     std::vector<std::array<int, 2>> point_triangle;  ///< (vertex index, triangle index)
     std::vector<std::array<int, 2>> edge_edge;       ///< (edge index, edge index)
   };
-  /// Pairs (not incident) whose boxes, around the positions of each node in `frames`
+  /// Pairs (not excluded) whose boxes, around the positions of each node in `frames`
   /// (one or two states), grown by `margin`, overlap.
   Candidates candidates(const std::vector<const VectorXd*>& frames, double margin) const;
   /// The parameters of one pair: d^ = min(d^, reference_distance_fraction x D).
@@ -91,9 +95,18 @@ class SurfaceBarrierTerm final : public EnergyTerm {
   SurfaceBarrierParameters parameters_;
   int mesh_node_count_ = 0;
   VectorXd reference_;                         ///< reference positions [mm]
+  /// Whether two local shells (indices into the constructor's list) share a node.
+  bool adjacent(int first_shell, int second_shell) const;
+  bool excluded_point_triangle(const std::array<int, 2>& pair) const;
+  bool excluded_edge_edge(const std::array<int, 2>& pair) const;
+
   std::vector<int> vertices_;                  ///< mesh nodes of the shells, ascending
+  std::vector<std::vector<int>> vertex_shells_;  ///< per vertex, the local shells holding it
   std::vector<std::array<int, 3>> triangles_;  ///< mesh nodes
+  std::vector<int> triangle_shell_;            ///< per triangle, its local shell
   std::vector<std::array<int, 2>> edges_;      ///< mesh nodes, first < second, sorted
+  std::vector<std::array<int, 2>> edge_shells_;  ///< per edge, its 1 or 2 local shells (-1)
+  std::vector<std::vector<int>> neighbours_;   ///< per local shell, those sharing a node
 };
 
 }  // namespace valveplan::fem

@@ -66,6 +66,39 @@ TEST(SurfaceBarrierTerm, TriangulatesQuadsAlongTheirFirstDiagonal) {
   EXPECT_EQ(term.evaluate(mesh.reference_positions(), nullptr, nullptr), 0.0);
 }
 
+TEST(SurfaceBarrierTerm, LeavesOutPairsOfShellsSharingANode) {
+  // A strip of three unit quads A, B, C in a row (A and C share no node).
+  Mesh mesh;
+  for (int i = 0; i <= 3; ++i) {
+    mesh.nodes.emplace_back(i, 0.0, 0.0);
+    mesh.nodes.emplace_back(i, 1.0, 0.0);
+  }
+  for (int i = 0; i < 3; ++i) mesh.shells.push_back({{2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1}});
+  const SurfaceBarrierTerm term(mesh, {0, 1, 2}, {});
+  // A's corner 3 (node 1) pushed to 0.02 mm from A's own diagonal 0-2 (nodes 0-3): the two
+  // triangles of one shell, left out.
+  VectorXd x = mesh.reference_positions();
+  x.segment<3>(3 * 1) = Vec3(0.5, 0.5 + 0.02 * std::sqrt(2.0), 0.0);
+  EXPECT_TRUE(term.active_pairs(x).empty());
+  EXPECT_EQ(term.evaluate(x, nullptr, nullptr), 0.0);
+  // C folded back over A, 0.05 mm above it: pairs between A and C act; none involve B's
+  // nodes against A or C (they share nodes with both).
+  x = mesh.reference_positions();
+  for (int n : {6, 7}) x.segment<3>(3 * n) = Vec3(0.3, mesh.nodes[n].y(), 0.05);
+  for (int n : {4, 5}) x.segment<3>(3 * n) = Vec3(0.9, mesh.nodes[n].y(), 0.05);
+  const std::vector<BarrierPair> pairs = term.active_pairs(x);
+  ASSERT_FALSE(pairs.empty());
+  for (const BarrierPair& p : pairs) {
+    bool in_a = false, in_c = false;
+    for (int n : p.nodes) {
+      in_a = in_a || n <= 3;
+      in_c = in_c || n >= 6;
+    }
+    EXPECT_TRUE(in_a && in_c) << "pair of nodes " << p.nodes[0] << " " << p.nodes[1] << " "
+                              << p.nodes[2] << " " << p.nodes[3];
+  }
+}
+
 TEST(SurfaceBarrierTerm, OnePointOverATriangleHasTheLawsEnergy) {
   Mesh mesh;
   // Built with the point 1 mm up (far in the reference: the full d^), evaluated 0.04 mm up.
