@@ -39,7 +39,7 @@ double advance(const std::array<Vec3, 4>& y0, const std::array<Vec3, 4>& dy, boo
   }
   const double bound = first + second;  // >= |d'(t)|
   double t = 0.0, d = d0;
-  for (int iteration = 0; iteration < 128; ++iteration) {
+  for (int round = 0; round < 128; ++round) {
     if (d - target >= bound * (1.0 - t)) return 1.0;  // cannot reach the target before t = 1
     t += (d - target) / bound;
     std::array<Vec3, 4> y;

@@ -10,7 +10,8 @@
 // shells the crossing check (fem/metrics/surface_intersections.hpp) leaves out. So a
 // sliver quad's corner never pushes on its own diagonal, and the barrier keeps apart what
 // the check would report. Two sheets that touch first touch in one of these two
-// ways, so a step along which every pair keeps d > 0 cannot make them cross.
+// ways, so a step along which every pair keeps d > 0 cannot make two shells that share no
+// node cross (shells that do share one are the membrane and bending terms' business).
 //
 // max_step is the continuous collision test: along x0 -> x1 every point moves linearly, and
 // the step is cut so that no pair's distance falls below eta min(d_0, d^) (eta = 1/2, d_0 the
@@ -20,8 +21,10 @@
 // distance stays above the target for a further advance of (d(t) - target) / l; this is
 // repeated from the new distance until the pair is within 10 % of the target (the step is
 // cut there) or t = 1. Candidates for both evaluate and max_step come from boxes
-// (fem/terms/box_overlaps.hpp): each primitive's box, swept over the step for max_step,
-// grown by d^ / 2.
+// (fem/terms/box_overlaps.hpp): each primitive's box grown by d^ / 2 for evaluate, and its
+// box swept over the step grown by eta d^ / 2 for max_step (boxes apart => the primitives
+// farther apart than the target all along). A pair whose advancement has not settled after
+// 128 rounds cuts the step where it got to (conservative).
 //
 // Pairs near each other in the reference (neighbours across a small element of one sheet)
 // get d^ = min(d^, D / 2), D the pair's reference distance, so the barrier never acts on a
@@ -29,7 +32,8 @@
 // distance, or to d^.
 //
 // No pair filters and no state: E is one C^1 function of x (Hessian jumps where a pair's
-// closest features change), and the term is re-entrant. Duplicates are kept (a point near
+// closest features change; edge-edge distances are only C^0 where two edges are parallel,
+// see primitive_distance.hpp), and the term is re-entrant. Duplicates are kept (a point near
 // a triangle edge counts against both triangles, and the edges count too): the barrier is
 // a little stiffer at edges and corners, not weaker anywhere.
 #pragma once
