@@ -26,7 +26,9 @@ struct ScalarInNormals {
   Mat9 hessian = Mat9::Zero();
 };
 
-/// theta = atan2((nA x nB) . e^, nA . nB). False when undefined (zero normal or edge).
+/// theta = atan2((nA x nB) . e^, nA . P_e nB), P_e = I - e^ e^T: the signed angle between
+/// the normals' components across the edge. False when undefined (a zero edge, or normals
+/// with no component across it).
 bool bending_angle(const Vec3& na, const Vec3& nb, const Vec3& edge, bool want_hessian,
                    ScalarInNormals* out) {
   const double length = edge.norm();
@@ -34,17 +36,19 @@ bool bending_angle(const Vec3& na, const Vec3& nb, const Vec3& edge, bool want_h
   const Vec3 unit = edge / length;
   const Vec3 w = na.cross(nb);
   const double s = w.dot(unit);
-  const double c = na.dot(nb);
+  const double alpha = na.dot(unit), beta = nb.dot(unit);
+  const double c = na.dot(nb) - alpha * beta;
   const double r2 = s * s + c * c;
   if (!(r2 > 0.0)) return false;
   out->value = std::atan2(s, c);
 
   const Mat3 projector = Mat3::Identity() - unit * unit.transpose();
   const Vec3 q = projector * w;
+  const Vec3 pa = projector * na, pb = projector * nb;
   Vec9 ds;
   ds << nb.cross(unit), unit.cross(na), q / length;
   Vec9 dc;
-  dc << nb, na, Vec3::Zero();
+  dc << pb, pa, -(beta * pa + alpha * pb) / length;
   const double theta_s = c / r2;
   const double theta_c = -s / r2;
   out->gradient = theta_s * ds + theta_c * dc;
@@ -63,14 +67,29 @@ bool bending_angle(const Vec3& na, const Vec3& nb, const Vec3& edge, bool want_h
   hs.block<3, 3>(6, 6) =
       -(unit * q.transpose() + q * unit.transpose() + s * projector) / (length * length);
 
+  // c = nA . nB - alpha beta with alpha = nA . e^, beta = nB . e^; d alpha/de = P_e nA / |e|,
+  // d2 alpha/de2 = -(e^ pa^T + pa e^T + alpha P_e) / |e|^2 (pa = P_e nA), likewise beta.
+  Mat9 hc = Mat9::Zero();
+  hc.block<3, 3>(0, 3) = projector;
+  hc.block<3, 3>(3, 0) = projector;
+  const Mat3 ca_e = -(beta * projector + unit * pb.transpose()) / length;
+  const Mat3 cb_e = -(alpha * projector + unit * pa.transpose()) / length;
+  hc.block<3, 3>(0, 6) = ca_e;
+  hc.block<3, 3>(6, 0) = ca_e.transpose();
+  hc.block<3, 3>(3, 6) = cb_e;
+  hc.block<3, 3>(6, 3) = cb_e.transpose();
+  const double l2 = length * length;
+  const Mat3 alpha_ee = -(unit * pa.transpose() + pa * unit.transpose() + alpha * projector) / l2;
+  const Mat3 beta_ee = -(unit * pb.transpose() + pb * unit.transpose() + beta * projector) / l2;
+  hc.block<3, 3>(6, 6) =
+      -((pa * pb.transpose() + pb * pa.transpose()) / l2 + alpha * beta_ee + beta * alpha_ee);
+
   const double r4 = r2 * r2;
   const double theta_ss = -2.0 * s * c / r4;
   const double theta_cc = 2.0 * s * c / r4;
   const double theta_sc = (s * s - c * c) / r4;
   Mat9& h = out->hessian;
-  h = theta_s * hs;
-  h.block<3, 3>(0, 3) += theta_c * Mat3::Identity();
-  h.block<3, 3>(3, 0) += theta_c * Mat3::Identity();
+  h = theta_s * hs + theta_c * hc;
   h += theta_ss * ds * ds.transpose() + theta_cc * dc * dc.transpose() +
        theta_sc * (ds * dc.transpose() + dc * ds.transpose());
   return true;

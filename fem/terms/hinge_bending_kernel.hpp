@@ -11,9 +11,14 @@
 // An element listed with the opposite orientation is handled by negating f.
 //
 // Angles.
-//  - bending: theta = atan2(s, c), s = (nA x nB) . e^, c = nA . nB, e^ = e/|e|: the signed
-//    rotation from nA to nB about the edge, 0 when flat, in (-pi, pi]. It does not depend
-//    on which element is called A (for consistently oriented elements).
+//  - bending: theta = atan2(s, c), s = (nA x nB) . e^, c = nA . P_e nB, e^ = e/|e|,
+//    P_e = I - e^ e^T: the signed rotation about the edge from nA's component across the
+//    edge to nB's, 0 when flat, in (-pi, pi]. It does not depend on which element is called
+//    A (for consistently oriented elements). The projection matters for quads, whose
+//    diagonal normal need not be perpendicular to the edge: with c = nA . nB a warped pair
+//    could reach s = c = 0 (normals at right angles, their cross product across the edge)
+//    while the dihedral angle was ~pi, and theta turned by ~pi for a 1e-4 mm move there
+//    (a valve closure stalled on such a hinge at the pinned annulus near a commissure).
 //  - twist: tau = (n^B - n^A) . e^ with n^ = n/|n|: the rotation of the normal about the
 //    in-plane direction perpendicular to the edge (small-angle). Identically 0 for two
 //    triangles (both normals are perpendicular to e), so it is evaluated only when
@@ -28,9 +33,13 @@
 // Derivatives, in u = (nA, nB, e) in R^9 with r^2 = s^2 + c^2, P_v = I - v^ v^T:
 //   dtheta = (c ds - s dc) / r^2,
 //   ds/dnA = nB x e^,  ds/dnB = e^ x nA,  ds/de = P_e (nA x nB) / |e|,
-//   dc/dnA = nB,       dc/dnB = nA,
+//   dc/dnA = P_e nB,   dc/dnB = P_e nA,   dc/de = -(beta P_e nA + alpha P_e nB)/|e|
+//   (alpha = nA . e^, beta = nB . e^),
 //   d2s/dnA dnB = -[e^]x,  d2s/dnA de = [nB]x P_e/|e|,  d2s/dnB de = -[nA]x P_e/|e|,
-//   d2s/de2 = -(e^ q^T + q e^T + s P_e)/|e|^2,  q = P_e (nA x nB),   d2c/dnA dnB = I,
+//   d2s/de2 = -(e^ q^T + q e^T + s P_e)/|e|^2,  q = P_e (nA x nB),   d2c/dnA dnB = P_e,
+//   d2c/dnA de = -(beta P_e + e^ (P_e nB)^T)/|e| (likewise nB with alpha, P_e nA),
+//   d2c/de2 = -[(P_e nA)(P_e nB)^T + (P_e nB)(P_e nA)^T]/|e|^2 - alpha B'' - beta A''
+//   with A'' = d2 alpha/de2 = -(e^ a^T + a e^T + alpha P_e)/|e|^2, a = P_e nA (B'' alike),
 //   theta_ss = -2sc/r^4, theta_cc = 2sc/r^4, theta_sc = (s^2 - c^2)/r^4;
 // and for g(n, e) = n^ . e^ (tau = g(nB, e) - g(nA, e)):
 //   dg/dn = P_n e^/|n|,  dg/de = P_e n^/|e|,  d2g/dn de = P_n P_e/(|n| |e|),
@@ -74,7 +83,7 @@ struct HingeStencil {
 
 /// The two angles of a hinge [rad]; NaN when a normal or the edge vanishes.
 struct HingeAngles {
-  double bending = 0.0;  ///< theta = atan2((nA x nB) . e^, nA . nB), in (-pi, pi]
+  double bending = 0.0;  ///< theta = atan2((nA x nB) . e^, nA . P_e nB), in (-pi, pi]
   double twist = 0.0;    ///< tau = (n^B - n^A) . e^ (0 unless HingeStencil::twist)
 };
 
