@@ -53,6 +53,7 @@ nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& s
   return {{"step", step},
           {"roa", {{"area_cm2", metrics.roa.area_cm2},
                    {"regions", regions},
+                   {"seed_cells", metrics.roa.seed_cells},
                    {"message", metrics.roa.message},
                    {"seconds", metrics.roa_seconds}}},
           {"contact_area", {{"area_cm2", metrics.contact.area_cm2},

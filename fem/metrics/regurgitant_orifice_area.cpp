@@ -145,7 +145,10 @@ RoaResult regurgitant_orifice_area(const Mesh& mesh, const VectorXd& x,
 
   // 6. Regions grown from the confirmed cells to the leaflet edges.
   std::vector<char> confirmed(cell_count);
-  for (int t = 0; t < cell_count; ++t) confirmed[t] = cells[t].confirmed;
+  for (int t = 0; t < cell_count; ++t) {
+    confirmed[t] = cells[t].confirmed;
+    result.seed_cells += cells[t].confirmed;
+  }
   const GrownRegions grown = grow_orifice_regions(patch, confirmed, blockers, options.subdivisions,
                                                   options.minimum_region_factor * h * h, u);
   for (const GrownRegion& g : grown.regions) {

@@ -424,6 +424,7 @@ TEST_F(ResultWriterTest, SummaryCountsCrossingLeafletShells) {
   ClinicalMetrics metrics;
   metrics.roa.area_cm2 = 0.25;
   metrics.crossings = {{0, 2}, {1, 2}};
+  metrics.roa.seed_cells = 7;
   result_.metrics = {ClinicalMetrics{}, metrics};
   const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
   EXPECT_EQ(summary["crossing_shell_pairs"], 2);  // the final state's
@@ -431,6 +432,8 @@ TEST_F(ResultWriterTest, SummaryCountsCrossingLeafletShells) {
   ASSERT_EQ(summary["metrics"].size(), 2u);
   EXPECT_EQ(summary["metrics"][0]["crossing_shell_pairs"]["count"], 0);
   EXPECT_EQ(summary["metrics"][1]["crossing_shell_pairs"]["count"], 2);
+  EXPECT_EQ(summary["metrics"][1]["roa"]["seed_cells"], 7);
+  EXPECT_EQ(summary["metrics"][0]["roa"]["seed_cells"], 0);
 }
 
 TEST_F(ResultWriterTest, SummaryUsesTheReportedSetsOnly) {

@@ -46,6 +46,10 @@ TEST(RegurgitantOrificeArea, FlatDiscWithSlitGivesTheSlitArea) {
   EXPECT_NEAR(r.regions[0].centroid.x(), 0.0, 0.1);
   EXPECT_NEAR(r.regions[0].centroid.y(), 0.0, 0.1);
   EXPECT_NEAR(std::abs(r.regions[0].direction.z()), 1.0, 1e-3);
+  int confirmed = 0;
+  for (const OrificeCell& c : r.cells) confirmed += c.confirmed;
+  EXPECT_EQ(r.seed_cells, confirmed);
+  EXPECT_GT(r.seed_cells, 2);  // a 6 x 1 mm slit straight across: not marginal
 }
 
 TEST(RegurgitantOrificeArea, DiscWithoutSlitIsClosed) {
@@ -57,6 +61,7 @@ TEST(RegurgitantOrificeArea, DiscWithoutSlitIsClosed) {
   int candidates = 0;
   for (const OrificeCell& c : r.cells) candidates += c.candidate;
   EXPECT_EQ(candidates, 0);
+  EXPECT_EQ(r.seed_cells, 0);
 }
 
 TEST(RegurgitantOrificeArea, TroughLeafletsWithGapGiveTheGapArea) {

@@ -65,10 +65,11 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
 void print_closure(const char* name, const Closure& c) {
   const ClinicalMetrics& m = c.result.metrics.back();
   std::printf("%s: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
-              "above the annular plane, %d Newton iterations, %zu crossing shell pairs\n",
+              "above the annular plane, %d Newton iterations, %zu crossing shell pairs, %d ROA "
+              "seed cells\n",
               name, m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
               highest_above_annulus(c, c.result.positions.back(), "P2"),
-              c.result.newton_iterations, m.crossings.size());
+              c.result.newton_iterations, m.crossings.size(), m.roa.seed_cells);
 }
 
 /// Round trip: the same valve from .feb, .inp and .vtk (with its side file) is in
@@ -140,7 +141,8 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   // from the annular axis), and the metric's seed confirmation (a 30 deg cone around the
   // patch normal, half the rays clear both ways) finds no seed for it with 13 rays or more
   // per cone: the 0.540 cm^2 of the closure before the surface barrier rested on one seed
-  // at 9 rays. With the barrier: 0 (no seed). See the README, "The prolapse's orifice".
+  // at 9 rays; with the barrier alone 0 (no seed); with the bending fix too 0.504 (two
+  // seeds at 9 rays, none at 13+). See the README, "The prolapse's orifice".
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
