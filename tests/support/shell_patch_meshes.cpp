@@ -2,6 +2,7 @@
 #include "tests/support/shell_patch_meshes.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Geometry>
 
@@ -143,6 +144,36 @@ fem::Mesh cube_surface_mesh(int n, double side, bool triangles) {
       }
   }
   return mesh;
+}
+
+HairpinStrip hairpin_strip(double arm, double radius, double width, int arm_cells,
+                           int bend_cells) {
+  const double bend = std::numbers::pi * radius;
+  std::vector<double> arc;  // arc length of each cross-section of nodes
+  for (int k = 0; k <= arm_cells; ++k) arc.push_back(arm * k / arm_cells);
+  for (int k = 1; k <= bend_cells; ++k) arc.push_back(arm + bend * k / bend_cells);
+  for (int k = 1; k <= arm_cells; ++k) arc.push_back(arm + bend + arm * k / arm_cells);
+  auto folded = [&](double s) -> fem::Vec3 {  // (x, z) of the hairpin at arc length s
+    if (s <= arm) return {s, 0.0, -radius};
+    if (s <= arm + bend) {
+      const double angle = (s - arm) / radius;
+      return {arm + radius * std::sin(angle), 0.0, -radius * std::cos(angle)};
+    }
+    return {arm - (s - arm - bend), 0.0, radius};
+  };
+  HairpinStrip strip;
+  strip.state.resize(3 * 2 * static_cast<Eigen::Index>(arc.size()));
+  for (std::size_t k = 0; k < arc.size(); ++k)
+    for (int side = 0; side < 2; ++side) {
+      const int node = strip.mesh.node_count();
+      strip.mesh.nodes.emplace_back(arc[k], side * width, 0.0);
+      strip.state.segment<3>(3 * node) = folded(arc[k]) + fem::Vec3(0.0, side * width, 0.0);
+    }
+  for (int k = 0; k + 1 < static_cast<int>(arc.size()); ++k) {
+    strip.shells.push_back(static_cast<int>(strip.mesh.shells.size()));
+    strip.mesh.shells.push_back({{2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1}});
+  }
+  return strip;
 }
 
 std::vector<int> all_shells(const fem::Mesh& mesh) {

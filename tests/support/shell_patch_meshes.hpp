@@ -52,6 +52,19 @@ fem::Vec3 wrap_onto_cylinder(const fem::Vec3& p, double radius);
 fem::VectorXd rigidly_moved(const fem::VectorXd& x, const fem::Vec3& axis, double angle,
                             const fem::Vec3& translation);
 
+/// A strip one element wide (`width` [mm] along y), flat along x in the reference, and a
+/// `state` folding it into a hairpin in the xz plane: two arms of length `arm` [mm]
+/// (arm_cells elements each) joined by a half circle of `radius` [mm] (bend_cells
+/// elements), the arms 2 radius apart. Node 2k + side at the k-th cross section (side 0:
+/// y = 0); quads (2k, 2k+2, 2k+3, 2k+1), listed in `shells`.
+struct HairpinStrip {
+  fem::Mesh mesh;
+  fem::VectorXd state;
+  std::vector<int> shells;
+};
+HairpinStrip hairpin_strip(double arm, double radius, double width, int arm_cells,
+                           int bend_cells);
+
 /// x plus independent uniform noise in [-amplitude, amplitude] [mm] on every DOF.
 fem::VectorXd perturbed(const fem::VectorXd& x, double amplitude, std::mt19937& rng);
 

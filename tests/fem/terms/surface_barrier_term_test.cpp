@@ -11,9 +11,12 @@
 #include <cmath>
 
 #include "fem/metrics/surface_intersections.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
 namespace {
+
+using test::all_shells;
 
 /// A flat cells x cells quad sheet of edge `length` with its corner at `origin`, lying in
 /// the plane spanned by unit vectors u and v.
@@ -30,12 +33,6 @@ std::vector<int> add_sheet(Mesh* mesh, int cells, double length, const Vec3& ori
       shells.push_back(static_cast<int>(mesh->shells.size()));
       mesh->shells.push_back({{node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}});
     }
-  return shells;
-}
-
-std::vector<int> all_shells(const Mesh& mesh) {
-  std::vector<int> shells(mesh.shells.size());
-  for (std::size_t s = 0; s < shells.size(); ++s) shells[s] = static_cast<int>(s);
   return shells;
 }
 

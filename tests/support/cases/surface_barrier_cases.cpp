@@ -6,12 +6,12 @@
 // jumps and a finite difference would measure the jump, not the code.
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 
 #include "fem/terms/primitive_distance.hpp"
 #include "fem/terms/surface_barrier_term.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 #include "tests/support/term_cases.hpp"
 
 namespace valveplan::test {
@@ -99,36 +99,10 @@ TermCase two_sheets_case(unsigned seed) {
 
 /// A strip 0.25 mm wide folded into a hairpin of radius 0.035 mm (arms 0.07 mm apart).
 TermCase folded_strip_case(unsigned seed) {
-  const double arm = 0.6, radius = 0.035, width = 0.25;
-  const int arm_cells = 3, bend_cells = 2;
-  const double bend = std::numbers::pi * radius;
-  std::vector<double> arc;
-  for (int k = 0; k <= arm_cells; ++k) arc.push_back(arm * k / arm_cells);
-  for (int k = 1; k <= bend_cells; ++k) arc.push_back(arm + bend * k / bend_cells);
-  for (int k = 1; k <= arm_cells; ++k) arc.push_back(arm + bend + arm * k / arm_cells);
-  auto folded = [&](double s) -> Vec3 {
-    if (s <= arm) return {s, 0.0, -radius};
-    if (s <= arm + bend) {
-      const double angle = (s - arm) / radius;
-      return {arm + radius * std::sin(angle), 0.0, -radius * std::cos(angle)};
-    }
-    return {arm - (s - arm - bend), 0.0, radius};
-  };
-  auto mesh = std::make_shared<fem::Mesh>();
-  fem::VectorXd state(3 * 2 * arc.size());
-  for (std::size_t k = 0; k < arc.size(); ++k)
-    for (int side = 0; side < 2; ++side) {
-      const int node = mesh->node_count();
-      mesh->nodes.emplace_back(arc[k], side * width, 0.0);
-      state.segment<3>(3 * node) = folded(arc[k]) + Vec3(0.0, side * width, 0.0);
-    }
-  std::vector<int> strip;
-  for (int k = 0; k + 1 < static_cast<int>(arc.size()); ++k) {
-    strip.push_back(static_cast<int>(mesh->shells.size()));
-    mesh->shells.push_back({{2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1}});
-  }
-  auto term =
-      std::make_shared<fem::SurfaceBarrierTerm>(*mesh, strip, fem::SurfaceBarrierParameters{});
+  const HairpinStrip hairpin = hairpin_strip(0.6, 0.035, 0.25, 3, 2);
+  const fem::VectorXd& state = hairpin.state;
+  auto term = std::make_shared<fem::SurfaceBarrierTerm>(hairpin.mesh, hairpin.shells,
+                                                        fem::SurfaceBarrierParameters{});
   std::mt19937 rng(seed);
   TermCase c;
   c.name = "surface_barrier_folded_strip";
