@@ -12,6 +12,7 @@
 #include "fem/terms/inertia_term.hpp"
 #include "fem/terms/pressure_term.hpp"
 #include "fem/terms/spring_term.hpp"
+#include "fem/terms/surface_barrier_term.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -122,9 +123,8 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
       for (const auto& surface : surfaces) shells.insert(shells.end(), surface.begin(), surface.end());
       std::sort(shells.begin(), shells.end());
       shells.erase(std::unique(shells.begin(), shells.end()), shells.end());
-      auto term = std::make_shared<SurfaceBarrierTerm>(mesh, shells, barrier);
-      build.barrier = term;
-      model.add_term(term, 1.0, -1, contact_group);
+      model.add_term(std::make_shared<SurfaceBarrierTerm>(mesh, shells, barrier), 1.0, -1,
+                     contact_group);
     }
   }
 

@@ -12,7 +12,6 @@
 #include "fem/solver/protocol.hpp"
 #include "fem/terms/contact_term.hpp"
 #include "fem/terms/membrane_term.hpp"
-#include "fem/terms/surface_barrier_term.hpp"
 
 namespace valveplan::fem {
 
@@ -22,7 +21,6 @@ struct ModelBuild {
   std::unique_ptr<Model> model;
   std::shared_ptr<const MembraneTerm> membrane;  ///< null when the mesh has no shells
   std::shared_ptr<const ContactTerm> contact;    ///< null when contact is off
-  std::shared_ptr<const SurfaceBarrierTerm> barrier;  ///< null when contact or barrier is off
   std::vector<StepDefinition> steps;
   SteppingOptions stepping;
 };
