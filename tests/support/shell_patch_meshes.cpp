@@ -176,6 +176,30 @@ HairpinStrip hairpin_strip(double arm, double radius, double width, int arm_cell
   return strip;
 }
 
+std::vector<int> append_sheet(fem::Mesh* mesh, const fem::Vec3& origin, const fem::Vec3& u,
+                              const fem::Vec3& v, int nu, int nv, bool triangles) {
+  const int first = mesh->node_count();
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) mesh->nodes.push_back(origin + i * u + j * v);
+  auto node = [&](int i, int j) { return first + j * (nu + 1) + i; };
+  std::vector<int> shells;
+  auto add = [&](const fem::ShellElement& e) {
+    shells.push_back(static_cast<int>(mesh->shells.size()));
+    mesh->shells.push_back(e);
+  };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const int a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
+      if (triangles) {
+        add({{a, b, c, -1}});
+        add({{a, c, d, -1}});
+      } else {
+        add({{a, b, c, d}});
+      }
+    }
+  return shells;
+}
+
 std::vector<int> all_shells(const fem::Mesh& mesh) {
   std::vector<int> indices(mesh.shells.size());
   for (size_t e = 0; e < indices.size(); ++e) indices[e] = static_cast<int>(e);

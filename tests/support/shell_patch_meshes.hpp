@@ -34,6 +34,13 @@ fem::Mesh equilateral_triangle_mesh(int n, double length, double jitter = 0.0);
 /// With `triangles`, every face cell is split into two triangles instead.
 fem::Mesh cube_surface_mesh(int n, double side, bool triangles = false);
 
+/// Appends to *mesh a flat nu x nv grid of cells spanning origin + [0, nu] u + [0, nv] v
+/// (u, v: the cells' edge vectors [mm]), node (i, j) at first + j (nu + 1) + i, of quads
+/// (i, j), (i+1, j), (i+1, j+1), (i, j+1) or of triangles (each quad split along its
+/// (i, j) - (i+1, j+1) diagonal). Returns the indices of the new shells.
+std::vector<int> append_sheet(fem::Mesh* mesh, const fem::Vec3& origin, const fem::Vec3& u,
+                              const fem::Vec3& v, int nu, int nv, bool triangles = false);
+
 /// Indices 0 .. mesh.shells.size() - 1 (every shell of the mesh).
 std::vector<int> all_shells(const fem::Mesh& mesh);
 

@@ -20,37 +20,24 @@
 #include <numbers>
 
 #include "fem/metrics/contact_area_map.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
 namespace {
 
 constexpr double kCell = 0.1;  // element size [mm]
 
-/// Appends a flat sheet [x0, x0 + length] x [0, width] at height z; returns its shells.
-std::vector<int> add_sheet(Mesh* mesh, double x0, double length, double width, double z) {
-  const int first = mesh->node_count();
-  const int nx = static_cast<int>(std::lround(length / kCell));
-  const int ny = static_cast<int>(std::lround(width / kCell));
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) mesh->nodes.emplace_back(x0 + i * kCell, j * kCell, z);
-  auto node = [&](int i, int j) { return first + j * (nx + 1) + i; };
-  std::vector<int> shells;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      shells.push_back(static_cast<int>(mesh->shells.size()));
-      mesh->shells.push_back({{node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}});
-    }
-  return shells;
-}
-
 struct OverlappingSheets {
   Mesh mesh;
   std::vector<int> lower, upper;
   int upper_first_node = 0;
   OverlappingSheets() {
-    lower = add_sheet(&mesh, 0.0, 4.0, 3.0, 0.0);
+    // [0, 4] x [0, 3] mm at z = 0 and [2, 6] x [0, 3] built apart at z = 5 (every pair
+    // admissible), cells of kCell.
+    const Vec3 u(kCell, 0.0, 0.0), v(0.0, kCell, 0.0);
+    lower = test::append_sheet(&mesh, Vec3(0.0, 0.0, 0.0), u, v, 40, 30);
     upper_first_node = mesh.node_count();
-    upper = add_sheet(&mesh, 2.0, 4.0, 3.0, 5.0);  // built apart: every pair admissible
+    upper = test::append_sheet(&mesh, Vec3(2.0, 0.0, 5.0), u, v, 40, 30);
   }
   VectorXd state(double gap) const {
     VectorXd x = mesh.reference_positions();

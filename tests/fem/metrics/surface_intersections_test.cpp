@@ -9,26 +9,10 @@
 
 #include "fem/metrics/surface_intersections.hpp"
 #include "fem/metrics/triangle_bvh.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
 namespace {
-
-// Appends an nu x nv grid of quads spanning origin + [0, nu] u + [0, nv] v (unit cells);
-// returns the indices of its shells.
-std::vector<int> add_sheet(Mesh* mesh, const Vec3& origin, const Vec3& u, const Vec3& v, int nu,
-                           int nv) {
-  const int first = mesh->node_count();
-  for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i) mesh->nodes.push_back(origin + i * u + j * v);
-  std::vector<int> shells;
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int a = first + j * (nu + 1) + i;
-      shells.push_back(static_cast<int>(mesh->shells.size()));
-      mesh->shells.push_back({{a, a + 1, a + nu + 2, a + nu + 1}});
-    }
-  return shells;
-}
 
 TEST(ShellIntersections, CrossingSheetsReportTheCrossedPairs) {
   Mesh mesh;
@@ -36,9 +20,10 @@ TEST(ShellIntersections, CrossingSheetsReportTheCrossedPairs) {
   // z in [-1.5, 1.5]. They cross along x = 1.5, z = 0, y in [0.25, 3.25]: A's column
   // x in [1, 2] (shells 1, 5, 9, 13) against B's middle row (z in [-0.5, 0.5]) where the
   // y ranges overlap.
-  const std::vector<int> a = add_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
+  const std::vector<int> a =
+      test::append_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
   const std::vector<int> b =
-      add_sheet(&mesh, Vec3(1.5, 0.25, -1.5), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
+      test::append_sheet(&mesh, Vec3(1.5, 0.25, -1.5), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
   const std::vector<ShellIntersection> found =
       shell_intersections(mesh, mesh.reference_positions());
   std::set<std::pair<int, int>> pairs;
@@ -55,19 +40,20 @@ TEST(ShellIntersections, CrossingSheetsReportTheCrossedPairs) {
 
 TEST(ShellIntersections, SheetsApartOrParallelDoNotCross) {
   Mesh mesh;
-  add_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
+  test::append_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
   // B above A (z from 0.3): it reaches down to 0.3 mm from A without touching it.
-  add_sheet(&mesh, Vec3(1.5, 0.25, 0.3), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
+  test::append_sheet(&mesh, Vec3(1.5, 0.25, 0.3), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
   // C parallel to A, 0.3 mm below it, offset half a cell.
-  add_sheet(&mesh, Vec3(0.5, 0.5, -0.3), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
+  test::append_sheet(&mesh, Vec3(0.5, 0.5, -0.3), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
   EXPECT_TRUE(shell_intersections(mesh, mesh.reference_positions()).empty());
 }
 
 TEST(ShellIntersections, RestrictedToTheListedShells) {
   Mesh mesh;
-  const std::vector<int> a = add_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
+  const std::vector<int> a =
+      test::append_sheet(&mesh, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 4, 4);
   const std::vector<int> b =
-      add_sheet(&mesh, Vec3(1.5, 0.25, -1.5), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
+      test::append_sheet(&mesh, Vec3(1.5, 0.25, -1.5), Vec3(0, 1, 0), Vec3(0, 0, 1), 3, 3);
   const VectorXd x = mesh.reference_positions();
   EXPECT_TRUE(shell_intersections(mesh, x, a).empty());  // one flat sheet: neighbours only
   EXPECT_TRUE(shell_intersections(mesh, x, b).empty());
@@ -86,7 +72,7 @@ bool cross(const TriangleCorners& s, const TriangleCorners& t) {
 
 TEST(ShellIntersections, CrumpledSheetMatchesAllPairsSearch) {
   Mesh mesh;
-  add_sheet(&mesh, Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0, 0.5, 0), 16, 16);
+  test::append_sheet(&mesh, Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0, 0.5, 0), 16, 16);
   // Fold the sheet over itself (x > 4 goes back above) and crumple it, so that it passes
   // through itself in places.
   std::mt19937 rng(11);

@@ -10,33 +10,10 @@
 
 #include "fem/core/check.hpp"
 #include "fem/terms/contact_term.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
 namespace {
-
-/// Appends a flat cells x cells sheet of edge `length` [mm] centred on (0, 0, z), of quads
-/// or of triangles (each quad split along a diagonal). Returns its shell indices.
-std::vector<int> add_sheet(Mesh* mesh, int cells, double length, double z, bool triangles) {
-  const int first = mesh->node_count();
-  const double h = length / cells;
-  for (int j = 0; j <= cells; ++j)
-    for (int i = 0; i <= cells; ++i)
-      mesh->nodes.emplace_back(-0.5 * length + i * h, -0.5 * length + j * h, z);
-  auto node = [&](int i, int j) { return first + j * (cells + 1) + i; };
-  std::vector<int> shells;
-  for (int j = 0; j < cells; ++j)
-    for (int i = 0; i < cells; ++i) {
-      const int a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
-      const std::vector<ShellElement> split =
-          triangles ? std::vector<ShellElement>{{{a, b, c, -1}}, {{a, c, d, -1}}}
-                    : std::vector<ShellElement>{{{a, b, c, d}}};
-      for (const ShellElement& e : split) {
-        shells.push_back(static_cast<int>(mesh->shells.size()));
-        mesh->shells.push_back(e);
-      }
-    }
-  return shells;
-}
 
 /// Two sheets built 5 mm apart (the reference-distance rule then admits every pair).
 struct TwoSheets {
@@ -45,9 +22,13 @@ struct TwoSheets {
   int upper_first_node = 0;
 
   TwoSheets(int cells, double length, bool triangles) {
-    lower = add_sheet(&mesh, cells, length, 0.0, triangles);
+    const double h = length / cells;
+    const Vec3 u(h, 0.0, 0.0), v(0.0, h, 0.0);
+    lower = test::append_sheet(&mesh, Vec3(-0.5 * length, -0.5 * length, 0.0), u, v, cells, cells,
+                               triangles);
     upper_first_node = mesh.node_count();
-    upper = add_sheet(&mesh, cells, length, 5.0, triangles);
+    upper = test::append_sheet(&mesh, Vec3(-0.5 * length, -0.5 * length, 5.0), u, v, cells, cells,
+                               triangles);
   }
   /// Lower sheet at z = 0, upper sheet at z = gap, shifted in-plane by `shift`.
   VectorXd state(double gap, const Vec3& shift = Vec3::Zero()) const {

@@ -18,22 +18,12 @@ namespace {
 
 using test::all_shells;
 
-/// A flat cells x cells quad sheet of edge `length` with its corner at `origin`, lying in
-/// the plane spanned by unit vectors u and v.
+/// A flat cells x cells quad sheet of edge `length` with its corner at `origin`, in the
+/// plane of the unit vectors u and v.
 std::vector<int> add_sheet(Mesh* mesh, int cells, double length, const Vec3& origin,
                            const Vec3& u = Vec3::UnitX(), const Vec3& v = Vec3::UnitY()) {
-  const int first = mesh->node_count();
   const double h = length / cells;
-  for (int j = 0; j <= cells; ++j)
-    for (int i = 0; i <= cells; ++i) mesh->nodes.push_back(origin + i * h * u + j * h * v);
-  auto node = [&](int i, int j) { return first + j * (cells + 1) + i; };
-  std::vector<int> shells;
-  for (int j = 0; j < cells; ++j)
-    for (int i = 0; i < cells; ++i) {
-      shells.push_back(static_cast<int>(mesh->shells.size()));
-      mesh->shells.push_back({{node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)}});
-    }
-  return shells;
+  return test::append_sheet(mesh, origin, h * u, h * v, cells, cells);
 }
 
 /// The smallest distance over all pairs the barrier considers, by brute force over the

@@ -20,32 +20,6 @@ namespace {
 
 using fem::Vec3;
 
-/// Appends a flat cells x cells sheet of edge `length` [mm], centred on (0, 0, z), of quads
-/// or of triangles (each quad split along a diagonal). Returns its shell indices.
-std::vector<int> add_sheet(fem::Mesh* mesh, int cells, double length, double z, bool triangles) {
-  const int first = mesh->node_count();
-  const double h = length / cells;
-  for (int j = 0; j <= cells; ++j)
-    for (int i = 0; i <= cells; ++i)
-      mesh->nodes.emplace_back(-0.5 * length + i * h, -0.5 * length + j * h, z);
-  auto node = [&](int i, int j) { return first + j * (cells + 1) + i; };
-  std::vector<int> shells;
-  for (int j = 0; j < cells; ++j)
-    for (int i = 0; i < cells; ++i) {
-      const int a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
-      if (triangles) {
-        shells.push_back(static_cast<int>(mesh->shells.size()));
-        mesh->shells.push_back({{a, b, c, -1}});
-        shells.push_back(static_cast<int>(mesh->shells.size()));
-        mesh->shells.push_back({{a, c, d, -1}});
-      } else {
-        shells.push_back(static_cast<int>(mesh->shells.size()));
-        mesh->shells.push_back({{a, b, c, d}});
-      }
-    }
-  return shells;
-}
-
 /// True when no admissible pair of Gauss points lies within `margin` of a branch radius of
 /// the force law.
 bool clear_of_kinks(const fem::ContactTerm& term, const fem::VectorXd& x, double margin) {
@@ -96,9 +70,13 @@ fem::VectorXd perturbed(const fem::ContactTerm& term, const fem::VectorXd& base,
 TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upper_triangles,
                          unsigned seed, int quadrature = 2, int cells = 2) {
   auto mesh = std::make_shared<fem::Mesh>();
-  const std::vector<int> lower = add_sheet(mesh.get(), cells, 0.6, 0.0, lower_triangles);
+  const std::vector<int> lower =
+      append_sheet(mesh.get(), Vec3(-0.3, -0.3, 0.0), Vec3(0.6 / cells, 0.0, 0.0),
+                   Vec3(0.0, 0.6 / cells, 0.0), cells, cells, lower_triangles);
   const int upper_first_node = mesh->node_count();
-  const std::vector<int> upper = add_sheet(mesh.get(), cells, 0.6, 3.0, upper_triangles);
+  const std::vector<int> upper =
+      append_sheet(mesh.get(), Vec3(-0.3, -0.3, 3.0), Vec3(0.6 / cells, 0.0, 0.0),
+                   Vec3(0.0, 0.6 / cells, 0.0), cells, cells, upper_triangles);
   fem::ContactParameters parameters;
   parameters.quadrature = quadrature;
   auto term = std::make_shared<fem::ContactTerm>(*mesh, std::vector<std::vector<int>>{lower, upper},

@@ -19,30 +19,6 @@ namespace {
 
 using fem::Vec3;
 
-/// A cells x cells sheet of edge `length` [mm] at (x0, y0, z), quads or split quads.
-std::vector<int> add_sheet(fem::Mesh* mesh, int cells, double length, const Vec3& origin,
-                           bool triangles) {
-  const int first = mesh->node_count();
-  const double h = length / cells;
-  for (int j = 0; j <= cells; ++j)
-    for (int i = 0; i <= cells; ++i) mesh->nodes.push_back(origin + Vec3(i * h, j * h, 0.0));
-  auto node = [&](int i, int j) { return first + j * (cells + 1) + i; };
-  std::vector<int> shells;
-  for (int j = 0; j < cells; ++j)
-    for (int i = 0; i < cells; ++i) {
-      const int a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
-      shells.push_back(static_cast<int>(mesh->shells.size()));
-      if (triangles) {
-        mesh->shells.push_back({{a, b, c, -1}});
-        shells.push_back(static_cast<int>(mesh->shells.size()));
-        mesh->shells.push_back({{a, c, d, -1}});
-      } else {
-        mesh->shells.push_back({{a, b, c, d}});
-      }
-    }
-  return shells;
-}
-
 int regime(const fem::BarrierPair& pair, const fem::VectorXd& x) {
   const auto& n = pair.nodes;
   auto p = [&](int k) { return fem::node_position(x, n[k]); };
@@ -78,10 +54,12 @@ fem::VectorXd perturbed(const fem::SurfaceBarrierTerm& term, const fem::VectorXd
 
 TermCase two_sheets_case(unsigned seed) {
   auto mesh = std::make_shared<fem::Mesh>();
-  std::vector<int> shells = add_sheet(mesh.get(), 2, 0.6, Vec3(0.0, 0.0, 0.0), false);
+  std::vector<int> shells = append_sheet(mesh.get(), Vec3(0.0, 0.0, 0.0), Vec3(0.3, 0.0, 0.0),
+                                         Vec3(0.0, 0.3, 0.0), 2, 2, false);
   // Built 3 mm up (pairs far apart in the reference keep the full d^), evaluated 0.06 mm up.
   const int upper_first_node = mesh->node_count();
-  const std::vector<int> upper = add_sheet(mesh.get(), 2, 0.6, Vec3(0.13, 0.08, 3.0), true);
+  const std::vector<int> upper = append_sheet(mesh.get(), Vec3(0.13, 0.08, 3.0),
+                                              Vec3(0.3, 0.0, 0.0), Vec3(0.0, 0.3, 0.0), 2, 2, true);
   shells.insert(shells.end(), upper.begin(), upper.end());
   auto term = std::make_shared<fem::SurfaceBarrierTerm>(*mesh, shells,
                                                         fem::SurfaceBarrierParameters{});
