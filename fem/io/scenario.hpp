@@ -133,6 +133,9 @@ struct MetricsSpec {
   /// leaflets that exist in the mesh.
   std::vector<std::string> regions;
   double roa_resolution = 0.0;         ///< ROA patch edge [mm]; 0 = the thickness
+  /// The ROA's atrial side (any length); zero = automatic: for valves the valve frame's z
+  /// (toward the atrium, set by complete_valve_scenario), else from the leaflets' hang.
+  std::array<double, 3> atrial_direction{0.0, 0.0, 0.0};
   double contact_pressure_threshold_kpa = 0.0;  ///< CA: minimum normal pressure [kPa]
   double percentile = 95.0;            ///< E1/S1 percentile [%]
   bool area_weighted = false;          ///< area-weighted percentiles and means

@@ -332,6 +332,12 @@ MetricsSpec read_metrics(const TomlTableReader& table, MetricsSpec metrics) {
   metrics.regions = table.strings("regions").value_or(metrics.regions);
   metrics.roa_resolution =
       table.real_in("roa_resolution_mm", metrics.roa_resolution, non_negative, ">= 0 [mm]");
+  if (const auto direction = table.reals("atrial_direction")) {
+    if (direction->size() != 3 ||
+        ((*direction)[0] == 0.0 && (*direction)[1] == 0.0 && (*direction)[2] == 0.0))
+      table.fail("atrial_direction", "expected 3 numbers [x, y, z], not all zero");
+    for (int d = 0; d < 3; ++d) metrics.atrial_direction[d] = (*direction)[d];
+  }
   metrics.contact_pressure_threshold_kpa =
       table.real_in("contact_pressure_threshold_kpa", metrics.contact_pressure_threshold_kpa,
                     non_negative, ">= 0 [kPa]");
@@ -500,9 +506,10 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
 
   if (const toml::table* table = root.table("metrics"))
     scenario.metrics = read_metrics(
-        TomlTableReader(*table, "metrics", file_name,
-                        {"enabled", "annulus_set", "leaflet_set", "regions", "roa_resolution_mm",
-                         "contact_pressure_threshold_kpa", "percentile", "area_weighted"}),
+        TomlTableReader(
+            *table, "metrics", file_name,
+            {"enabled", "annulus_set", "leaflet_set", "regions", "roa_resolution_mm",
+             "atrial_direction", "contact_pressure_threshold_kpa", "percentile", "area_weighted"}),
         scenario.metrics);
 
   if (const toml::table* table = root.table("output")) {

@@ -32,6 +32,23 @@ double RayBlockers::length(const Vec3& origin, const Vec3& direction) const {
   return t;
 }
 
+bool RayBlockers::clear(const Vec3& origin, const Vec3& direction) const {
+  const double t = length(origin, direction);
+  const TriangleBvh::RayHit hit = wall->first_hit(origin, direction, t);
+  if (hit.triangle < 0) return !solid->any_hit(origin, direction, t);
+  if (solid->any_hit(origin, direction, hit.distance)) return false;
+  // On along the wall, just inside it, to the slab's face in the ray's heading.
+  const double rise = direction.dot(u);
+  if (rise == 0.0) return false;
+  Vec3 q = origin + hit.distance * direction;
+  Vec3 inward = centroid - q;
+  inward -= inward.dot(u) * u;
+  if (inward.norm() > 0.0) q += wall_inset * inward.normalized();
+  const double height = (q - centroid).dot(u);
+  const double leg = rise > 0.0 ? highest - height : height - lowest;
+  return leg <= 0.0 || !solid->any_hit(q, rise > 0.0 ? u : Vec3(-u), leg);
+}
+
 std::vector<Vec3> cone_directions(const Vec3& axis, double half_angle, int count) {
   std::vector<Vec3> directions{axis};
   if (count <= 1) return directions;

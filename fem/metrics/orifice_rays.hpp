@@ -21,8 +21,17 @@ std::vector<TriangleCorners> annulus_wall(const std::vector<Vec3>& loop, const V
 /// extent along the atrial direction u plus a margin. A ray from p along the unit v has
 /// length (highest - height(p)) / (v . u) upwards, (height(p) - lowest) / (-v . u)
 /// downwards, capped at `longest` (rays nearly parallel to the slab); with fixed_length > 0
-/// every ray has that length instead. A ray that leaves the slab unhit has crossed the
-/// valve.
+/// every ray has that length instead.
+/// A ray is clear, it reaches the chamber it heads for (the atrium for v . u > 0, else the
+/// ventricle) without passing leaflet tissue, when it meets no leaflet solid until it
+/// leaves the slab or, when it meets the wall first, until the wall, and from there on up
+/// (down) along the wall, wall_inset inside it, no leaflet solid to the slab's face. The
+/// leaflets hang from the annulus, so the way along the wall is barred by their root when
+/// the ray met the wall of the other chamber, and by the tissue itself where a leaflet
+/// bulges across the wall; and a point from which a ray reaches each chamber lies in a
+/// hole of the leaflet surface, whichever way the hole faces: a window under a billowing
+/// leaflet that opens sideways (its rays run under the billow to the ventricular wall) is
+/// found as surely as a gap facing the atrium.
 struct RayBlockers {
   const TriangleBvh* solid = nullptr;
   const TriangleBvh* wall = nullptr;
@@ -31,14 +40,12 @@ struct RayBlockers {
   double lowest = 0.0, highest = 0.0;  ///< slab bounds [mm]
   double longest = 0.0;                ///< cap on the ray length [mm]
   double fixed_length = 0.0;           ///< > 0: rays of this length [mm]
+  double wall_inset = 0.0;             ///< the way along the wall runs this far inside [mm]
 
   /// Length of the ray from `origin` along the unit `direction` [mm].
   double length(const Vec3& origin, const Vec3& direction) const;
-  /// Whether that ray hits neither the solid nor the wall.
-  bool clear(const Vec3& origin, const Vec3& direction) const {
-    const double t = length(origin, direction);
-    return !solid->any_hit(origin, direction, t) && !wall->any_hit(origin, direction, t);
-  }
+  /// Whether that ray is clear (see above).
+  bool clear(const Vec3& origin, const Vec3& direction) const;
 };
 
 /// The rays of one cone: the unit axis, then count - 1 unit directions at half_angle [rad]

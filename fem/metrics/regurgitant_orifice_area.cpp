@@ -127,6 +127,7 @@ RoaResult regurgitant_orifice_area(const Mesh& mesh, const VectorXd& x,
   blockers.highest = highest + h;
   blockers.longest = 2.0 * frame.mean_radius + (highest - lowest);
   blockers.fixed_length = options.ray_length;
+  blockers.wall_inset = 0.25 * h;
   const TriangleBvh wall(annulus_wall(loop, u, std::max(blockers.longest, options.ray_length)));
   blockers.wall = &wall;
   const double candidate_distance = options.candidate_distance_factor * h;

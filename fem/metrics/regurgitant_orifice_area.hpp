@@ -8,9 +8,11 @@
 //     side walls at the free edges, as SlicerHeart does), whose BVH blocks the rays.
 //  2. Patch. A ring patch spans the annulus loop (orifice_patch.hpp) with edge length
 //     `resolution` and is dropped along -u onto the thickened leaflets from a lid above
-//     them, holes filled harmonically; u is the atrial side: -n when the area-weighted mean
-//     height of the leaflets along the annulus (Newell) normal n is positive, else +n (or
-//     the side of `atrial_direction` when given).
+//     them, holes filled harmonically; u is the atrial side: the side of
+//     `atrial_direction` when given (valves give their frame's z), else -n when the
+//     area-weighted mean height of the leaflets along the annulus (Newell) normal n is
+//     positive, else +n. The guess fails for a closed valve whose leaflets rise above the
+//     annular plane (the prolapse and dilated valves: it laid the patch from the ventricle).
 //  3. Shrink-wrap onto the thickened surface (d = h/2) along the distance field with
 //     smoothing, spanning holes (orifice_patch.hpp).
 //  4. Candidates: patch cells whose centroid lies farther than candidate_distance_factor x h
@@ -20,11 +22,14 @@
 //     cone_half_angle from it, evenly spread in azimuth). Each ray runs until it leaves the
 //     valve's slab (the leaflets' extent along u, widened by h on each side; at most the
 //     annulus mean diameter plus the slab thickness), or for ray_length when that is set.
-//     A ray is clear when it hits neither the leaflet solid nor the annulus wall (the ruled
-//     surface from each annulus segment along u, standing for the atrial and ventricular
-//     walls, so that rays escaping outside the annulus are blocked). A side passes when at
-//     least clear_fraction of its rays are clear; the cell is confirmed when both sides
-//     pass (flow can cross the valve there both ways, orifice_rays.hpp).
+//     A ray is clear when it reaches the chamber it heads for without passing leaflet
+//     solid: it leaves the slab unhit, or it meets the annulus wall (the ruled surface from
+//     each annulus segment along u, standing for the atrial and ventricular walls) and the
+//     way on along the wall, up for a rising ray, down for a falling one, is free of tissue
+//     to the slab's face (orifice_rays.hpp: a ray that met the other chamber's wall is
+//     stopped by the leaflets' root at the annulus). A side passes when at least
+//     clear_fraction of its rays are clear; the cell is confirmed when both sides pass
+//     (flow can cross the valve there both ways).
 //  6. Regions (orifice_regions.hpp). Confirmed cells sharing edges form seeds; each, with
 //     direction D = its unit vector area (sum of cell area x oriented normal: the normal
 //     of the plane onto which it projects largest), grows breadth-first, largest seed
@@ -48,8 +53,12 @@
 // between parallel vertical sheets. A gap narrower than about h holds no candidate (its
 // middle, h/2 above the edges, is within 0.7 h of them) and counts as closed.
 //
-// Limits. Straight rays only: an orifice behind which leaflet tissue lies across the line
-// of sight (flow that must turn around a flap) is not confirmed, as in SlicerHeart. The
+// Limits. Straight rays only, but a ray may end on the chamber's wall: an orifice that
+// opens sideways under a billowing leaflet is confirmed when its rays run under the billow
+// to the ventricular wall (before the wall rule, they had to leave the slab, and such a
+// window was confirmed by one or two cells, or none, depending on the rays per cone); an
+// orifice behind which leaflet tissue lies across every line of sight in the cone (flow
+// that must turn around a flap) is not confirmed, as in SlicerHeart. The
 // patch is laid from the atrial side along u, so an opening hidden under an overhanging
 // leaflet from that side is not reached. A strongly curved orifice loses 1 - cos(theta)
 // of its area where its normal turns by theta from D. Difference from SlicerHeart's

@@ -128,6 +128,8 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
   for (const std::string& region : spec.regions) options.regions[region] = mesh.shell_sets.at(region);
   options.thickness = scenario.thickness;
   options.roa.resolution = spec.roa_resolution;
+  options.roa.atrial_direction =
+      Vec3(spec.atrial_direction[0], spec.atrial_direction[1], spec.atrial_direction[2]);
   options.contact.pressure_threshold = 1e-3 * spec.contact_pressure_threshold_kpa;  // kPa -> MPa
   options.statistics.percentile = spec.percentile;
   options.statistics.area_weighted = spec.area_weighted;

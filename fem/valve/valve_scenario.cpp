@@ -81,6 +81,11 @@ Scenario complete_valve_scenario(Scenario scenario, const ValveModel& valve) {
     scenario.pressure = pressure;
   }
   if (!mesh.springs.empty()) scenario.springs = chord_springs(scenario.springs, valve);
+  std::array<double, 3>& atrial = scenario.metrics.atrial_direction;
+  if (atrial[0] == 0.0 && atrial[1] == 0.0 && atrial[2] == 0.0) {
+    const Vec3 z = valve.landmarks.frame.z_axis();
+    atrial = {z.x(), z.y(), z.z()};
+  }
   if (scenario.metrics.regions.empty())
     for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3", "commissural_anterolateral",
                                "commissural_posteromedial", "anterior", "posterior"})

@@ -209,7 +209,8 @@ TEST(ScenarioReader, ValveTablesAndAValveFile) {
   const Scenario s = parse_scenario(
       "valve = \"builtin:dilated\"\n[generator]\nmesh_size = 0.8\ndilation_percent = 25\n"
       "circumferential_divisions = 96\n[annulus]\nsupport = \"compliant\"\nstiffness = 0.15\n"
-      "[metrics]\npercentile = 90\nregions = [\"A2\", \"P2\"]\n[contact]\nenabled = false\n",
+      "[metrics]\npercentile = 90\nregions = [\"A2\", \"P2\"]\natrial_direction = [0, 0, -2]\n"
+      "[contact]\nenabled = false\n",
       "scenario.toml");
   ASSERT_TRUE(s.valve.has_value());
   EXPECT_DOUBLE_EQ(s.valve->generator.mesh_size, 0.8);
@@ -219,6 +220,7 @@ TEST(ScenarioReader, ValveTablesAndAValveFile) {
   EXPECT_DOUBLE_EQ(s.valve->annulus_stiffness, 0.15);
   EXPECT_DOUBLE_EQ(s.metrics.percentile, 90.0);
   EXPECT_EQ(s.metrics.regions, (std::vector<std::string>{"A2", "P2"}));
+  EXPECT_EQ(s.metrics.atrial_direction, (std::array<double, 3>{0.0, 0.0, -2.0}));
   EXPECT_FALSE(s.contact.enabled);
 
   const Scenario file = parse_scenario(
@@ -355,9 +357,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"GeneratorValueOutOfRange",
                     "valve = \"builtin:normal\"\n[generator]\nanterior_height = -3\n",
                     "generator.anterior_height", "must be"},
-        BadScenario{"GeneratorForAValveFile",
-                    "valve = \"valve.vtk\"\n[generator]\nmesh_size = 1\n", "generator",
-                    "only for built-in valves"},
+        BadScenario{"GeneratorForAValveFile", "valve = \"valve.vtk\"\n[generator]\nmesh_size = 1\n",
+                    "generator", "only for built-in valves"},
         BadScenario{"LandmarksForABuiltinValve",
                     "valve = \"builtin:normal\"\nlandmarks = \"l.toml\"\n", "landmarks",
                     "not used by a built-in valve"},
@@ -365,12 +366,16 @@ INSTANTIATE_TEST_SUITE_P(
                     "valve = \"builtin:normal\"\n[annulus]\nsupport = \"floating\"\n",
                     "annulus.support", "unknown annulus support \"floating\""},
         BadScenario{"StiffnessOfAPinnedAnnulus",
-                    "valve = \"builtin:normal\"\n[annulus]\nstiffness = 0.3\n",
-                    "annulus.stiffness", "support = \"compliant\""},
-        BadScenario{"PercentileOutOfRange", "[metrics]\npercentile = 101\n",
-                    "metrics.percentile", "in [0, 100]"},
-        BadScenario{"AnchorWithoutNodeSet", "[[anchor]]\nstiffness = 1\n",
-                    "anchor[0].node_set", "required"}),
+                    "valve = \"builtin:normal\"\n[annulus]\nstiffness = 0.3\n", "annulus.stiffness",
+                    "support = \"compliant\""},
+        BadScenario{"PercentileOutOfRange", "[metrics]\npercentile = 101\n", "metrics.percentile",
+                    "in [0, 100]"},
+        BadScenario{"AtrialDirectionOfTwoNumbers", "[metrics]\natrial_direction = [0, 1]\n",
+                    "metrics.atrial_direction", "expected 3 numbers"},
+        BadScenario{"AtrialDirectionZero", "[metrics]\natrial_direction = [0, 0, 0]\n",
+                    "metrics.atrial_direction", "not all zero"},
+        BadScenario{"AnchorWithoutNodeSet", "[[anchor]]\nstiffness = 1\n", "anchor[0].node_set",
+                    "required"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return param_info.param.label; });
 
 }  // namespace

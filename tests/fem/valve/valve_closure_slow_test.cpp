@@ -1,7 +1,7 @@
 // Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium, the dilated
-// valve leaks (ROA > 0.2 cm^2; the prolapse's ROA is printed, not asserted, see below);
+// and prolapse valves leak (ROA > 0.2 cm^2; the prolapse's 0.38 misses the issue's 0.4);
 // P2 billows above the annular plane; no leaflet passes through another or through itself
 // (no pair of leaflet shells crosses, fem/metrics/surface_intersections.hpp, and every
 // interacting contact pair stays apart); and the same valve written as .feb, .inp and .vtk
@@ -136,13 +136,14 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   const ClinicalMetrics& m = c.result.metrics.back();
   const VectorXd& x = c.result.positions.back();
   print_closure("prolapse", c);
-  // ROA > 0.4 (severe, the paper's threshold) is printed, not asserted: the prolapse's
-  // orifice is a window under the billowing P2 that opens sideways (its direction D 75-85 deg
-  // from the annular axis), and the metric's seed confirmation (a 30 deg cone around the
-  // patch normal, half the rays clear both ways) finds no seed for it with 13 rays or more
-  // per cone: the 0.540 cm^2 of the closure before the surface barrier rested on one seed
-  // at 9 rays; with the barrier alone 0 (no seed); with the bending fix too 0.504 (two
-  // seeds at 9 rays, none at 13+). See the README, "The prolapse's orifice".
+  // It leaks through a window under the billowing P2 that opens sideways (direction ~73 deg
+  // from the annular axis): confirmed by many cells (~75 at 9 rays per cone; 1-3 before the
+  // ROA's atrial side came from the valve frame and rays could end on the chamber walls),
+  // area 0.38 cm^2 (0.376-0.396 for 9-33 rays per cone). The issue's "ROA > 0.4 (severe)"
+  // is NOT met; "leaks" (> 0.2, the dilated valve's bound) is asserted. See the README,
+  // "The prolapse's orifice".
+  EXPECT_GT(m.roa.area_cm2, 0.2);
+  EXPECT_GE(m.roa.seed_cells, 20);
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs

@@ -61,6 +61,9 @@ TEST(ValveScenario, TheValveLineAloneGivesTheDefaultClosure) {
   const ClinicalMetricsOptions options = metrics_options(s, valve.mesh);
   EXPECT_EQ(options.annulus_loop, valve.landmarks.annulus_loop);
   EXPECT_EQ(options.leaflet_shells.size(), valve.mesh.shells.size());
+  // The ROA is laid from the atrium the valve frame names, not guessed from the leaflets
+  // (a closed valve whose leaflets rise above the annular plane fools the guess).
+  EXPECT_LT((options.roa.atrial_direction - valve.landmarks.frame.z_axis()).norm(), 1e-15);
 }
 
 TEST(ValveScenario, CompliantAnnulusHangsOnAnchorSprings) {
