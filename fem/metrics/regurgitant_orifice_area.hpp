@@ -125,8 +125,8 @@ struct RoaResult {
   Vec3 atrial_direction = Vec3::Zero();  ///< u used (unit)
   int spanned_nodes = 0;                 ///< patch nodes whose drop passed through a hole
   /// Candidate cells confirmed by the cone test (step 5): the seeds of the regions. A
-  /// region grown from one or two seeds is marginal: a seed's cone is a knife edge for an
-  /// orifice that opens sideways (README, "The prolapse's orifice").
+  /// region grown from one or two seeds is marginal (its cones only just find a way
+  /// through; README, "The prolapse's orifice").
   int seed_cells = 0;
   double seconds = 0.0;                  ///< wall time of the call
   std::string message;  ///< warnings, e.g. an unconverged shrink-wrap (empty when none)
