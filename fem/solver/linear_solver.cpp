@@ -92,6 +92,7 @@ struct LinearSolver::Impl {
   bool factored = false;
   bool using_lu = false;
   double shift = 0.0;
+  int last_rung = -1;  // rung of the shift ladder the last factorization used (-1: none)
   // Pattern of the last analysed matrix (for symbolic reuse).
   std::vector<int> outer, inner;
   bool analysed = false;
@@ -238,23 +239,46 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   }
   double mean_diagonal = to_factor.diagonal().cwiseAbs().mean();
   if (!(mean_diagonal > 0)) mean_diagonal = 1.0;
-  s.shift = 0.0;
-  s.cholesky.setShift(0.0);
-  s.cholesky.factorize(to_factor);
-  if (s.timings) ++s.timings->cholesky_attempts;
-  report.positive_definite = s.cholesky.info() == Eigen::Success;
-  if (!report.positive_definite && allow_shift) {
-    double shift = 1e-10 * mean_diagonal;
-    for (int attempt = 0; attempt < s.options.max_shift_attempts; ++attempt, shift *= 10.0) {
-      s.cholesky.setShift(shift);
-      s.cholesky.factorize(to_factor);
-      if (s.timings) ++s.timings->cholesky_attempts;
-      if (s.cholesky.info() == Eigen::Success) {
-        s.shift = shift;
-        break;
-      }
+  // The shift ladder: no shift, then 1e-10 x mean|diag| x 10^k, k = 0 .. max_shift_attempts
+  // - 1; the lowest rung that factors is used. K + s I factors for every s above -lambda_min
+  // and for none below, so the search need not climb from the bottom every time: it starts
+  // one rung below the last factorization's (the needed shift changes slowly along a Newton
+  // solve) and climbs, or steps down and then bisects, to the same rung a climb from the
+  // bottom finds, in about two attempts instead of one per rung below it (a failed attempt
+  // costs up to a whole factorization).
+  const int top = allow_shift ? s.options.max_shift_attempts - 1 : -1;
+  auto shift_of = [&](int rung) {
+    double shift = 1e-10 * mean_diagonal;  // by repeated x10, as the climb from the bottom
+    for (int k = 0; k < rung; ++k) shift *= 10.0;
+    return rung < 0 ? 0.0 : shift;
+  };
+  int failed = -2;         // highest rung known to fail (-2: none)
+  int factored = top + 1;  // lowest rung known to factor (top + 1: none)
+  int held = -3;           // the rung the factor holds
+  auto attempt = [&](int rung) {
+    s.cholesky.setShift(shift_of(rung));
+    s.cholesky.factorize(to_factor);
+    if (s.timings) ++s.timings->cholesky_attempts;
+    held = rung;
+    (s.cholesky.info() == Eigen::Success ? factored : failed) = rung;
+  };
+  attempt(std::clamp(s.last_rung - 1, -1, top));
+  bool stepped_down = false;
+  while (factored - failed > 1) {
+    int next = (failed + factored) / 2;  // both known: bisect
+    if (factored > top) {
+      next = failed + 1;  // nothing factored yet: climb
+    } else if (failed < -1) {
+      next = stepped_down ? -1 : factored - 1;  // nothing failed yet: one rung down, then none
+      stepped_down = true;
     }
+    attempt(next);
   }
+  if (factored <= top && held != factored) attempt(factored);  // the lowest that factors
+  const bool factors = factored <= top && s.cholesky.info() == Eigen::Success;
+  s.shift = factors ? shift_of(factored) : 0.0;
+  s.last_rung = factors ? factored : -1;
+  report.positive_definite = factors && factored == -1;
   if (s.cholesky.info() != Eigen::Success) {
     // Indefinite beyond repair by shifting (or shifting not allowed): LU on the full matrix.
     s.lu.emplace();

@@ -68,6 +68,46 @@ TEST(LinearSolver, IndefiniteMatrixIsShifted) {
   EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
 }
 
+TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
+  // Eigenvalues in (-0.9, 3.1), mean diagonal 1.1: the ladder 1.1e-10 x 10^k first factors
+  // at k = 10 (shift 1.1): the unshifted attempt and 11 shifted ones from the bottom.
+  const SparseMatrix indefinite = laplacian(50, -0.9);
+  Timings timings;
+  LinearSolver solver;
+  solver.set_timings(&timings);
+  LinearSolveReport f = solver.factorize(indefinite, true);
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.shift, 1.1, 1e-9);
+  EXPECT_EQ(timings.cholesky_attempts, 12);
+  // Again: one rung below fails, the last rung factors.
+  f = solver.factorize(indefinite, true);
+  EXPECT_NEAR(f.shift, 1.1, 1e-9);
+  EXPECT_EQ(timings.cholesky_attempts, 14);
+  // A positive definite matrix: rung 9 and 8 factor, then no shift at all.
+  f = solver.factorize(laplacian(50, 0.2), true);
+  EXPECT_TRUE(f.positive_definite);
+  EXPECT_EQ(f.shift, 0.0);
+  EXPECT_EQ(timings.cholesky_attempts, 17);
+  // Along any sequence the shift is the one a solver without history finds (the climb from
+  // the bottom), here for matrices needing anything from no shift to the top rungs.
+  for (const double offset :
+       {-0.5, -0.45, -1e-3, 0.1, -2.0, -1e-6, -0.9, -0.05, -1e-3, -3.0, -1e-9, 0.5, -0.3, -0.31}) {
+    const SparseMatrix a = laplacian(50, offset);
+    LinearSolver fresh;
+    const LinearSolveReport expected = fresh.factorize(a, true);
+    f = solver.factorize(a, true);
+    ASSERT_EQ(f.ok, expected.ok) << offset;
+    EXPECT_EQ(f.shift, expected.shift) << offset;
+    EXPECT_EQ(f.positive_definite, expected.positive_definite) << offset;
+    EXPECT_EQ(f.used_lu, expected.used_lu) << offset;
+    const VectorXd b = random_vector(50, 3);
+    VectorXd x, y;
+    ASSERT_TRUE(solver.solve(b, &x).ok);
+    ASSERT_TRUE(fresh.solve(b, &y).ok);
+    EXPECT_EQ((x - y).norm(), 0.0) << offset;  // the same factor
+  }
+}
+
 TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   const int n = 300;
   SparseMatrix a = laplacian(n, 0.05);
