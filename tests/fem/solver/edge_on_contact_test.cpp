@@ -1,16 +1,17 @@
 // A free edge driven edge-on into a sheet, through the whole solver: a vertical strip whose
-// top edge is pushed 1 mm down (its other nodes guided vertically) while its free lower edge
-// starts 0.3 mm above a pinned horizontal sheet. Its contact pairs there point along the strip's own plane, so the
-// Gauss-point contact's normal test drops them: without the surface barrier the edge passes
-// through the sheet (the crossing check reports it); with it (the default) the closure
-// converges and no shell crosses another. The failure mode of the valves' free edges and
-// folds (README, "Leaflets through each other").
+// top edge is pushed 1 mm down (its other nodes guided vertically) while its free lower
+// edge starts 0.3 mm above a pinned horizontal sheet. Its contact pairs there point along
+// the strip's own plane, so the Gauss-point contact's normal test drops them: without the
+// surface barrier the edge passes through the sheet (the crossing check reports it); with
+// it (the default) the closure converges and no shell crosses another. The failure mode of
+// the valves' free edges and folds (README, "Leaflets through each other").
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "fem/metrics/surface_intersections.hpp"
 #include "fem/solver/simulation.hpp"
+#include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -18,26 +19,14 @@ namespace {
 Mesh sheet_and_strip() {
   Mesh mesh;
   const double h = 0.25;
-  const int n = 16;  // 4 x 4 mm sheet at z = 0
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) mesh.nodes.emplace_back(i * h, j * h, 0.0);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i;
-      mesh.shell_sets["sheet"].push_back(static_cast<int>(mesh.shells.size()));
-      mesh.shells.push_back({{a, a + 1, a + n + 2, a + n + 1}});
-    }
+  // A 4 x 4 mm sheet at z = 0, 16 x 16 quads.
+  mesh.shell_sets["sheet"] =
+      test::append_sheet(&mesh, Vec3::Zero(), Vec3(h, 0.0, 0.0), Vec3(0.0, h, 0.0), 16, 16);
   for (int k = 0; k < mesh.node_count(); ++k) mesh.node_sets["sheet_nodes"].push_back(k);
   // The strip: x in [1, 3], z in [0.3, 1.8], in the plane y = 2.1 (between node rows).
   const int first = mesh.node_count(), columns = 8, rows = 6;
-  for (int r = 0; r <= rows; ++r)
-    for (int c = 0; c <= columns; ++c) mesh.nodes.emplace_back(1.0 + c * h, 2.1, 0.3 + r * h);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < columns; ++c) {
-      const int a = first + r * (columns + 1) + c;
-      mesh.shell_sets["strip"].push_back(static_cast<int>(mesh.shells.size()));
-      mesh.shells.push_back({{a, a + 1, a + columns + 2, a + columns + 1}});
-    }
+  mesh.shell_sets["strip"] = test::append_sheet(&mesh, Vec3(1.0, 2.1, 0.3), Vec3(h, 0.0, 0.0),
+                                                Vec3(0.0, 0.0, h), columns, rows);
   for (int c = 0; c <= columns; ++c)
     mesh.node_sets["strip_top"].push_back(first + rows * (columns + 1) + c);
   for (int k = first; k < mesh.node_count() - (columns + 1); ++k)
