@@ -21,10 +21,11 @@ void print_time_shares(const fem::Timings& timings, double total_seconds, const 
 
 void print_linear_algebra(const fem::Timings& timings, const char* indent) {
   std::printf(
-      "%slinear algebra: %d analyses, %d Cholesky attempts for %d factorizations, %d LU, "
-      "%d GMRES solves (%.1f iterations each)\n",
-      indent, timings.analyses, timings.cholesky_attempts, timings.factorizations,
-      timings.lu_factorizations, timings.gmres_solves,
+      "%slinear algebra: %d analyses (%d ordering searches, %.2f s), %d Cholesky attempts for "
+      "%d factorizations, %d LU, %d GMRES solves (%.1f iterations each)\n",
+      indent, timings.analyses, timings.ordering_searches, timings.analysis_seconds,
+      timings.cholesky_attempts, timings.factorizations, timings.lu_factorizations,
+      timings.gmres_solves,
       timings.gmres_solves > 0
           ? static_cast<double>(timings.gmres_iterations) / timings.gmres_solves
           : 0.0);

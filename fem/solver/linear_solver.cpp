@@ -80,12 +80,49 @@ Asymmetry measure_asymmetry(const SparseMatrix& input) {
   return result;
 }
 
+// Eigen's supernodal CHOLMOD Cholesky with one addition: a symbolic analysis with a given
+// fill-reducing permutation, which skips the ordering search (AMD and METIS) and costs only
+// the elimination tree, column counts and supernodes.
+class SupernodalCholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper> {
+ public:
+  // The analysis of analyzePattern() with CHOLMOD's ordering step replaced by `permutation`
+  // (size n). CHOLMOD postorders it; permutation() then returns the postordered one.
+  void analyze_with_permutation(const SparseMatrix& matrix, std::vector<int>* permutation) {
+    VP_CHECK(static_cast<Eigen::Index>(permutation->size()) == matrix.rows(),
+             "one permutation entry per row");
+    if (m_cholmodFactor) {
+      cholmod_free_factor(&m_cholmodFactor, &cholmod());
+      m_cholmodFactor = nullptr;
+    }
+    cholmod_sparse a = Eigen::viewAsCholmod(matrix.selfadjointView<Eigen::Upper>());
+    const int methods = cholmod().nmethods;
+    const int first = cholmod().method[0].ordering;
+    cholmod().nmethods = 1;
+    cholmod().method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&a, permutation->data(), nullptr, 0, &cholmod());
+    cholmod().nmethods = methods;
+    cholmod().method[0].ordering = first;
+    m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
+  // The fill-reducing permutation of the current symbolic factor (empty before any).
+  std::vector<int> permutation() const {
+    if (!m_cholmodFactor || !m_cholmodFactor->Perm) return {};
+    const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
+    return std::vector<int>(p, p + m_cholmodFactor->n);
+  }
+  // Flop count of the numeric factorization the current analysis predicts.
+  double predicted_flops() { return cholmod().fl; }
+};
+
 }  // namespace
 
 struct LinearSolver::Impl {
   LinearSolverOptions options;
   // Upper: CHOLMOD permutes an upper-stored matrix with one transpose, a lower one with two.
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper> cholesky;
+  SupernodalCholesky cholesky;
   std::optional<Eigen::UmfPackLU<SparseMatrix>> lu;
   SparseMatrix matrix;  // the (unshifted) matrix, kept for GMRES
   bool symmetric = true;
@@ -96,6 +133,10 @@ struct LinearSolver::Impl {
   // Pattern of the last analysed matrix (for symbolic reuse).
   std::vector<int> outer, inner;
   bool analysed = false;
+  // Fill-reducing permutation of the last ordering search, reused while the pattern changes
+  // only a little (see analyze()), and the flops its analysis predicted.
+  std::vector<int> ordering;
+  double ordering_flops = 0.0;
   Timings* timings = nullptr;
 
   bool same_pattern(const SparseMatrix& a) const {
@@ -108,6 +149,35 @@ struct LinearSolver::Impl {
     outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
     inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
     analysed = true;
+  }
+
+  // Symbolic analysis of a new pattern. Contact pairs that come and go change a few
+  // couplings between nearby nodes, which leaves the last ordering nearly as good, and its
+  // search (AMD and METIS) costs several times the rest of the analysis; so the last
+  // ordering is reused while the predicted flops stay within reorder_flops_growth of the
+  // search's, and searched again beyond.
+  void analyze(const SparseMatrix& a) {
+    const auto start = std::chrono::steady_clock::now();
+    bool reused = false;
+    if (options.reorder_flops_growth > 0.0 &&
+        static_cast<Eigen::Index>(ordering.size()) == a.rows()) {
+      std::vector<int> permutation = ordering;
+      cholesky.analyze_with_permutation(a, &permutation);
+      reused = cholesky.info() == Eigen::Success &&
+               cholesky.predicted_flops() <= options.reorder_flops_growth * ordering_flops;
+    }
+    if (!reused) {
+      cholesky.analyzePattern(a);
+      ordering = cholesky.permutation();
+      ordering_flops = cholesky.predicted_flops();
+    }
+    remember_pattern(a);
+    if (timings) {
+      ++timings->analyses;
+      timings->ordering_searches += !reused;
+      timings->analysis_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
   }
 
   VectorXd precondition(const VectorXd& v) const { return cholesky.solve(v); }
@@ -232,11 +302,7 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
     s.matrix = matrix;
 
   report.pattern_reused = s.same_pattern(to_factor);
-  if (!report.pattern_reused) {
-    s.cholesky.analyzePattern(to_factor);
-    s.remember_pattern(to_factor);
-    if (s.timings) ++s.timings->analyses;
-  }
+  if (!report.pattern_reused) s.analyze(to_factor);
   double mean_diagonal = to_factor.diagonal().cwiseAbs().mean();
   if (!(mean_diagonal > 0)) mean_diagonal = 1.0;
   // The shift ladder: no shift, then 1e-10 x mean|diag| x 10^k, k = 0 .. max_shift_attempts

@@ -1,5 +1,6 @@
 // Sparse linear solves for Newton's method: CHOLMOD supernodal Cholesky of the tangent
-// with symbolic-analysis reuse while the sparsity pattern is unchanged, a diagonal shift
+// with symbolic-analysis reuse while the sparsity pattern is unchanged (and reuse of the
+// fill-reducing ordering while it changes a little), a diagonal shift
 // when the tangent is not positive definite, and for non-symmetric tangents (follower
 // pressure) GMRES preconditioned by the Cholesky factor of the symmetric part, falling
 // back to UMFPACK LU. The solver keeps its last factorization so that callers can reuse
@@ -30,6 +31,10 @@ struct LinearSolverOptions {
   double gmres_tolerance = 1e-12;      ///< relative residual of the GMRES solve
   int gmres_max_iterations = 200;
   int max_shift_attempts = 12;  ///< shift grows x10 from 1e-10 * mean |diag|
+  /// A new sparsity pattern reuses the fill-reducing ordering of the last ordering search
+  /// while the factorization flops CHOLMOD predicts with it stay within this factor of those
+  /// that search predicted; beyond it (or with 0) AMD and METIS search again.
+  double reorder_flops_growth = 1.1;
 };
 
 /// Solves K d = b. Holds a factorization; one instance per concurrent solve (not shared).

@@ -47,14 +47,18 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
 
   TangentAssembler local_assembler;
   TangentAssembler& assembler = assembler_ ? *assembler_ : local_assembler;
-  // Fast path: terms send Hessian values straight into *tangent (see TangentAssembler).
+  // Fast path: terms send Hessian values straight into *tangent; mixed path: the
+  // fixed-pattern terms do so into the assembler, the others build triplets (see
+  // TangentAssembler).
   const bool scatter = tangent && assembler.begin_scatter(terms, model_.free_index(), tangent);
+  const bool mixed = tangent && !scatter && assembler.begin_mixed(terms, model_.free_index());
   Triplets* buffer = nullptr;
   if (tangent && !scatter) {
-    assembler.begin();
+    if (!mixed) assembler.begin();
     buffer = &assembler.triplets();
   }
   double value = 0.0;
+  int scattered = 0;  // terms sent through scatter() so far
   for (size_t k = 0; k < terms.size(); ++k) {
     const EnergyTerm& term = *terms[k].term;
     const double weight = terms[k].weight;
@@ -62,8 +66,10 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
     const size_t begin = buffer ? buffer->size() : 0;
     const auto start = Clock::now();
     VectorXd* gradient = residual ? &term_gradient : nullptr;
-    const double v = scatter ? term.evaluate_scatter(x, gradient, assembler.scatter(k))
-                             : term.evaluate(x, gradient, buffer);
+    const bool through_plan = scatter || (mixed && term.has_fixed_hessian_pattern());
+    const double v = through_plan
+                         ? term.evaluate_scatter(x, gradient, assembler.scatter(scattered++))
+                         : term.evaluate(x, gradient, buffer);
     if (timings_)
       timings_->term_seconds[std::string(term.name())] +=
           std::chrono::duration<double>(Clock::now() - start).count();
@@ -83,7 +89,10 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
   }
   if (buffer) {
     const auto start = Clock::now();
-    assembler.assemble(model_.free_index(), size(), tangent);
+    if (mixed)
+      assembler.assemble_mixed(model_.free_index(), size(), tangent);
+    else
+      assembler.assemble(model_.free_index(), size(), tangent);
     if (timings_)
       timings_->sparse_assembly_seconds +=
           std::chrono::duration<double>(Clock::now() - start).count();

@@ -109,21 +109,94 @@ void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_coun
   }
   builder.write(&pattern_);
   free_count_ = free_count;
+  keys_for_ = KeysFor::triplet_plan;
+}
+
+bool TangentAssembler::same_keys() const {
+  if (keys_.size() != triplets_.size()) return false;
+  for (size_t k = 0; k < triplets_.size(); ++k)
+    if (keys_[k] != key_of(triplets_[k])) return false;
+  return true;
 }
 
 void TangentAssembler::assemble(const std::vector<int>& free_index, int free_count,
                                 SparseMatrix* matrix) {
-  reused_ = free_count == free_count_ && keys_.size() == triplets_.size();
-  if (reused_) {
-    for (size_t k = 0; k < triplets_.size(); ++k)
-      if (keys_[k] != key_of(triplets_[k])) {
-        reused_ = false;
-        break;
-      }
-  }
+  reused_ = keys_for_ == KeysFor::triplet_plan && free_count == free_count_ && same_keys();
   if (!reused_) rebuild(free_index, free_count);
   take_pattern(pattern_, matrix);
   double* values = matrix->valuePtr();
+  for (size_t k = 0; k < triplets_.size(); ++k)
+    if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
+}
+
+void TangentAssembler::rebuild_union(const std::vector<int>& free_index, int free_count) {
+  // As rebuild(), with each column's rows of the plan offered first.
+  const size_t count = triplets_.size();
+  VP_CHECK(count <= UINT32_MAX, "too many Hessian triplets for one plan");
+  VP_CHECK(plan_pattern_.cols() == free_count, "plan and triplets over different free DOFs");
+  keys_.resize(count);
+  for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
+  slots_.assign(count, -1);
+  std::vector<size_t> column_begin(free_count + 1, 0);
+  for (const Triplet& t : triplets_) {
+    const int i = free_index[t.row()], j = free_index[t.col()];
+    if (i >= 0 && j >= 0) ++column_begin[j + 1];
+  }
+  for (int j = 0; j < free_count; ++j) column_begin[j + 1] += column_begin[j];
+  std::vector<size_t> fill(column_begin.begin(), column_begin.end() - 1);
+  std::vector<std::uint32_t> by_column(column_begin.back());
+  for (size_t k = 0; k < count; ++k) {
+    const Triplet& t = triplets_[k];
+    const int i = free_index[t.row()], j = free_index[t.col()];
+    if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
+  }
+  const int* plan_outer = plan_pattern_.outerIndexPtr();
+  const int* plan_inner = plan_pattern_.innerIndexPtr();
+  plan_to_union_.assign(plan_pattern_.nonZeros(), -1);
+  ColumnPatternBuilder builder(free_count, plan_pattern_.nonZeros() + column_begin.back());
+  for (int j = 0; j < free_count; ++j) {
+    for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p) builder.offer(plan_inner[p]);
+    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p)
+      builder.offer(free_index[triplets_[by_column[p]].row()]);
+    builder.close_column();
+    for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p)
+      plan_to_union_[p] = builder.slot(plan_inner[p]);
+    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
+      const size_t k = by_column[p];
+      slots_[k] = builder.slot(free_index[triplets_[k].row()]);
+    }
+  }
+  builder.write(&union_pattern_);
+  free_count_ = free_count;
+  keys_for_ = KeysFor::union_plan;
+}
+
+bool TangentAssembler::begin_mixed(const std::vector<Contribution>& terms,
+                                   const std::vector<int>& free_index) {
+  reused_ = false;
+  scatter_weights_.clear();
+  triplets_.clear();
+  std::vector<Contribution> fixed;
+  for (const Contribution& c : terms)
+    if (c.term->has_fixed_hessian_pattern()) fixed.push_back(c);
+  if (fixed.empty() || fixed.size() == terms.size()) return false;
+  bool same_plan = fixed.size() == plan_terms_.size() && free_index == plan_free_index_;
+  for (size_t k = 0; same_plan && k < fixed.size(); ++k)
+    same_plan = fixed[k].term == plan_terms_[k];
+  if (!same_plan) build_scatter_plan(fixed, free_index);
+  plan_values_.assign(plan_pattern_.nonZeros(), 0.0);
+  scatter_values_ = plan_values_.data();
+  for (const Contribution& c : fixed) scatter_weights_.push_back(c.weight);
+  return true;
+}
+
+void TangentAssembler::assemble_mixed(const std::vector<int>& free_index, int free_count,
+                                      SparseMatrix* matrix) {
+  reused_ = keys_for_ == KeysFor::union_plan && free_count == free_count_ && same_keys();
+  if (!reused_) rebuild_union(free_index, free_count);
+  take_pattern(union_pattern_, matrix);
+  double* values = matrix->valuePtr();
+  for (size_t p = 0; p < plan_values_.size(); ++p) values[plan_to_union_[p]] += plan_values_[p];
   for (size_t k = 0; k < triplets_.size(); ++k)
     if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
 }
@@ -185,6 +258,7 @@ void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms
     }
   }
   builder.write(&plan_pattern_);
+  if (keys_for_ == KeysFor::union_plan) keys_for_ = KeysFor::nothing;  // merged another plan
   plan_terms_.clear();
   for (const Contribution& c : terms) plan_terms_.push_back(c.term);
   plan_free_index_ = free_index;

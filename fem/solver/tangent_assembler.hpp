@@ -13,6 +13,12 @@
 // HessianScatter straight into the tangent's value array. The sums are the same, in the
 // same order, as through triplets.
 //
+// Mixed path. When some terms have a fixed pattern and others not (the valve: membrane,
+// bending, pressure and chords with contact), the fixed ones go through the plan into a
+// value array of their own and only the others build triplets; the tangent's pattern is
+// the union of the two, rebuilt (a merge, not a sort of every triplet) only when the
+// triplets' sequence changes. The sums are the same up to the order of addition.
+//
 // One assembler per solve thread and per model; it is a workspace, not shared. The plan
 // refers to the terms by address, so the terms must outlive the assembler's use with them.
 #pragma once
@@ -51,11 +57,26 @@ class TangentAssembler {
   /// The destination of term `index`'s Hessian values (after begin_scatter returned true).
   HessianScatter scatter(int index) const;
 
-  /// True when the last assemble() reused the cached plan, or the fast path reused its plan.
+  // Mixed path: fixed-pattern terms through a plan, the others (contact) through triplets.
+  /// False unless some term of `terms` has a fixed Hessian pattern and some has not.
+  /// Otherwise (building the plan of the fixed ones first when they or `free_index` differ
+  /// from the plan's) scatter(k) is where the k-th fixed term (k counted over the fixed
+  /// terms of `terms`, in order) sends its values, and the other terms append their triplets
+  /// to triplets(), until assemble_mixed().
+  bool begin_mixed(const std::vector<Contribution>& terms, const std::vector<int>& free_index);
+  /// Builds *matrix from the fixed terms' values and triplets(): its pattern is the union of
+  /// the plan's and the triplets', rebuilt only when the triplets' (row, column) sequence
+  /// changed since the last call.
+  void assemble_mixed(const std::vector<int>& free_index, int free_count, SparseMatrix* matrix);
+
+  /// True when the last assemble() reused the cached plan, or the fast path reused its plan
+  /// (the mixed path: the union pattern).
   bool reused() const { return reused_; }
 
  private:
   void rebuild(const std::vector<int>& free_index, int free_count);
+  bool same_keys() const;
+  void rebuild_union(const std::vector<int>& free_index, int free_count);
   void build_scatter_plan(const std::vector<Contribution>& terms,
                           const std::vector<int>& free_index);
   Triplets triplets_;
@@ -74,6 +95,13 @@ class TangentAssembler {
   std::vector<size_t> plan_begins_;
   double* scatter_values_ = nullptr;
   std::vector<double> scatter_weights_;
+  // Mixed path: the fixed terms' values on the plan's pattern, the union pattern, where each
+  // plan entry sits in it (the triplets' slots are slots_, their keys keys_).
+  std::vector<double> plan_values_;
+  SparseMatrix union_pattern_;
+  std::vector<int> plan_to_union_;
+  // Which pattern keys_ and slots_ index into.
+  enum class KeysFor { nothing, triplet_plan, union_plan } keys_for_ = KeysFor::nothing;
 };
 
 }  // namespace valveplan::fem

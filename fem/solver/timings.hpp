@@ -17,6 +17,8 @@ struct Timings {
   int evaluations = 0;                         ///< problem evaluations
   int factorizations = 0;
   int analyses = 0;                ///< symbolic analyses (tangent pattern changed)
+  int ordering_searches = 0;       ///< analyses that searched a fill-reducing ordering
+  double analysis_seconds = 0.0;   ///< symbolic analyses, within factorization_seconds [s]
   int cholesky_attempts = 0;       ///< numeric Cholesky factorizations, shifted retries included
   int lu_factorizations = 0;       ///< UMFPACK fallbacks (indefinite, or GMRES stagnated)
   long gmres_iterations = 0;       ///< inner iterations of the non-symmetric solves

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <random>
 
 namespace valveplan::fem {
@@ -48,6 +49,70 @@ TEST(LinearSolver, CholeskySolvesSpdAndReusesPattern) {
   EXPECT_TRUE(f.pattern_reused);
   ASSERT_TRUE(solver.solve(b, &x).ok);
   EXPECT_LT((a2 * x - b).norm(), 1e-10 * b.norm());
+}
+
+// 2D grid Laplacian (m x m, SPD with the shift) plus k (e_a - e_b)(e_a - e_b)^T per coupled
+// pair (a, b): pairs add entries to the pattern as contact pairs do.
+SparseMatrix grid_with_couplings(int m, const std::vector<std::array<int, 2>>& pairs) {
+  Triplets t;
+  const auto at = [m](int i, int j) { return i * m + j; };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      t.emplace_back(at(i, j), at(i, j), 4.01);
+      if (i > 0) t.emplace_back(at(i, j), at(i - 1, j), -1.0);
+      if (i + 1 < m) t.emplace_back(at(i, j), at(i + 1, j), -1.0);
+      if (j > 0) t.emplace_back(at(i, j), at(i, j - 1), -1.0);
+      if (j + 1 < m) t.emplace_back(at(i, j), at(i, j + 1), -1.0);
+    }
+  for (const auto& [a, b] : pairs) {
+    t.emplace_back(a, a, 0.5);
+    t.emplace_back(b, b, 0.5);
+    t.emplace_back(a, b, -0.5);
+    t.emplace_back(b, a, -0.5);
+  }
+  SparseMatrix k(m * m, m * m);
+  k.setFromTriplets(t.begin(), t.end());
+  return k;
+}
+
+TEST(LinearSolver, NewPatternsReuseTheOrderingWhileTheFlopsStayClose) {
+  constexpr int m = 30, n = m * m;
+  const VectorXd b = random_vector(n, 5);
+  Timings timings;
+  LinearSolver solver;
+  solver.set_timings(&timings);
+  // Every pattern solved exactly (against a solver that searches an ordering each time).
+  const auto solve_and_check = [&](const SparseMatrix& k) {
+    ASSERT_TRUE(solver.factorize(k, true).ok);
+    VectorXd x;
+    ASSERT_TRUE(solver.solve(b, &x).ok);
+    EXPECT_LT((k * x - b).norm(), 1e-10 * b.norm());
+    LinearSolverOptions searching;
+    searching.reorder_flops_growth = 0.0;
+    LinearSolver fresh(searching);
+    ASSERT_TRUE(fresh.factorize(k, true).ok);
+    VectorXd y;
+    ASSERT_TRUE(fresh.solve(b, &y).ok);
+    EXPECT_LT((x - y).norm(), 1e-10 * y.norm());
+  };
+  solve_and_check(grid_with_couplings(m, {}));
+  EXPECT_EQ(timings.analyses, 1);
+  EXPECT_EQ(timings.ordering_searches, 1);
+  // A few couplings of neighbours across a diagonal: the old ordering is kept.
+  solve_and_check(grid_with_couplings(m, {{0, m + 1}, {5 * m + 7, 6 * m + 8}}));
+  solve_and_check(grid_with_couplings(m, {{0, m + 1}, {10 * m + 3, 11 * m + 2}}));
+  EXPECT_EQ(timings.analyses, 3);
+  EXPECT_EQ(timings.ordering_searches, 1);
+  // Couplings across the whole grid change the graph: the kept ordering's fill grows beyond
+  // the limit and a new one is searched.
+  std::vector<std::array<int, 2>> across;
+  for (int i = 0; i < m; ++i) across.push_back({i * m + i, (m - 1 - i) * m + (m - 1 - i) / 2});
+  solve_and_check(grid_with_couplings(m, across));
+  EXPECT_EQ(timings.analyses, 4);
+  EXPECT_EQ(timings.ordering_searches, 2);
+  // The same pattern again: no analysis at all.
+  solve_and_check(grid_with_couplings(m, across));
+  EXPECT_EQ(timings.analyses, 4);
 }
 
 TEST(LinearSolver, IndefiniteMatrixIsShifted) {

@@ -2,7 +2,9 @@
 // compressed tangent, plan built from their blocks) against the triplet path, on the
 // clamped inflation disc with membrane, bending and follower pressure: the same matrix to
 // the last bit, with one and with two OpenMP threads (the terms' buffered parallel
-// branch), and a new plan when the contributing terms change.
+// branch), and a new plan when the contributing terms change. The mixed path (fixed-pattern
+// terms through the plan, a term whose pattern follows its pairs through triplets) against
+// a plain setFromTriplets of every term's triplets, as its pairs change and return.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -94,6 +96,116 @@ TEST_P(TangentAssemblerTest, ChangedTermsGetANewPlan) {
   without_pressure.evaluate(y, nullptr, &tangent);
   EXPECT_TRUE(assembler.reused());
   expect_identical(tangent, expected);
+}
+
+/// A term whose Hessian pattern changes with its node pairs, as a contact term's does:
+/// E = k/2 sum |x_a - x_b|^2 over `pairs`.
+class PairCouplingTerm : public EnergyTerm {
+ public:
+  std::vector<std::array<int, 2>> pairs;
+  std::string_view name() const override { return "pair_coupling"; }
+  double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override {
+    constexpr double k = 0.3;
+    double energy = 0.0;
+    for (const auto& [a, b] : pairs) {
+      const Vec3 d = x.segment<3>(3 * a) - x.segment<3>(3 * b);
+      energy += 0.5 * k * d.squaredNorm();
+      if (grad) {
+        grad->segment<3>(3 * a) += k * d;
+        grad->segment<3>(3 * b) -= k * d;
+      }
+      if (hess)
+        for (int r = 0; r < 3; ++r) {
+          hess->emplace_back(3 * a + r, 3 * a + r, k);
+          hess->emplace_back(3 * b + r, 3 * b + r, k);
+          hess->emplace_back(3 * a + r, 3 * b + r, -k);
+          hess->emplace_back(3 * b + r, 3 * a + r, -k);
+        }
+    }
+    return energy;
+  }
+};
+
+/// The tangent over the free DOFs from every contributing term's triplets, summed by Eigen.
+SparseMatrix triplet_tangent(const Model& model, double time, const EnergyTerm& extra,
+                             const VectorXd& y) {
+  const VectorXd x = model.full_state(y, time);
+  Triplets all, free;
+  for (const auto& entry : model.terms()) {
+    const double weight = model.term_weight(entry, time);
+    if (!entry.active || weight == 0.0) continue;
+    Triplets own;
+    entry.term->evaluate(x, nullptr, &own);
+    for (const Triplet& t : own) all.emplace_back(t.row(), t.col(), weight * t.value());
+  }
+  extra.evaluate(x, nullptr, &all);
+  const std::vector<int>& index = model.free_index();
+  for (const Triplet& t : all)
+    if (index[t.row()] >= 0 && index[t.col()] >= 0)
+      free.emplace_back(index[t.row()], index[t.col()], t.value());
+  const auto n = static_cast<Eigen::Index>(y.size());
+  SparseMatrix matrix(n, n);
+  matrix.setFromTriplets(free.begin(), free.end());
+  return matrix;
+}
+
+/// Same pattern; values equal up to the order of addition.
+void expect_same_tangent(const SparseMatrix& a, const SparseMatrix& b) {
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.nonZeros(), b.nonZeros());
+  ASSERT_TRUE(a.isCompressed() && b.isCompressed());
+  for (Eigen::Index j = 0; j <= a.outerSize(); ++j)
+    ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]);
+  const double scale = Eigen::Map<const VectorXd>(b.valuePtr(), b.nonZeros()).cwiseAbs().maxCoeff();
+  for (Eigen::Index k = 0; k < a.nonZeros(); ++k) {
+    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
+    ASSERT_NEAR(a.valuePtr()[k], b.valuePtr()[k], 1e-13 * scale) << "entry " << k;
+  }
+}
+
+TEST_P(TangentAssemblerTest, MixedPathGivesTheTripletTangentAsThePairsChange) {
+  const Mesh mesh = disc_mesh(10.0, 10, ElementShape::quad);
+  ModelBuild build = build_model(test::inflation_scenario(), mesh);
+  const Model& model = *build.model;
+  const int nodes = mesh.node_count();
+  PairCouplingTerm coupling;
+  TangentAssembler assembler;
+  const ModelProblem problem(model, 0.7, {&coupling}, &assembler);
+  const VectorXd y = perturbed_free_state(model, 4);
+  // Pairs across the disc (not neighbours: entries outside the plan's pattern).
+  const std::vector<std::array<int, 2>> first{{0, nodes / 2}, {3, nodes - 5}};
+  const std::vector<std::array<int, 2>> second{{7, nodes / 3}, {0, nodes / 2}, {11, nodes - 9}};
+  struct Call {
+    const std::vector<std::array<int, 2>>* pairs;
+    bool reused;
+  };
+  for (const Call& call : {Call{&first, false}, Call{&first, true}, Call{&second, false},
+                           Call{&second, true}, Call{&first, false}}) {
+    coupling.pairs = *call.pairs;
+    SparseMatrix tangent;
+    VectorXd residual;
+    problem.evaluate(y, &residual, &tangent);
+    EXPECT_EQ(assembler.reused(), call.reused);
+    const SparseMatrix expected = triplet_tangent(model, 0.7, coupling, y);
+    EXPECT_GT(expected.nonZeros(), 0);
+    expect_same_tangent(tangent, expected);
+  }
+  // The plain triplet path after the mixed one builds its own pattern.
+  SparseMatrix tangent;
+  assembler.begin();
+  coupling.evaluate(model.full_state(y, 0.7), nullptr, &assembler.triplets());
+  assembler.assemble(model.free_index(), static_cast<int>(y.size()), &tangent);
+  EXPECT_FALSE(assembler.reused());
+  PairCouplingTerm alone;
+  alone.pairs = first;
+  Triplets own, free;
+  alone.evaluate(model.full_state(y, 0.7), nullptr, &own);
+  for (const Triplet& t : own)
+    if (model.free_index()[t.row()] >= 0 && model.free_index()[t.col()] >= 0)
+      free.emplace_back(model.free_index()[t.row()], model.free_index()[t.col()], t.value());
+  SparseMatrix expected(y.size(), y.size());
+  expected.setFromTriplets(free.begin(), free.end());
+  expect_same_tangent(tangent, expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, TangentAssemblerTest, ::testing::Values(1, 2),
