@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -166,7 +167,17 @@ ContactTerm::ContactTerm(const Mesh& mesh, const std::vector<std::vector<int>>& 
       elements_.push_back(e);
     }
   }
+  candidate_skin_ = candidate_skin_fraction * parameters.r_out;
   update_state(mesh.reference_positions());
+}
+
+void ContactTerm::set_candidate_skin(double skin) {
+  candidate_skin_ = skin;
+  candidates_ = CandidateList{};  // covers nothing until rebuilt
+}
+
+bool ContactTerm::candidates_cover(const VectorXd& x) const {
+  return candidates_.covers(gauss_point_positions(x));
 }
 
 void ContactTerm::check_size(const VectorXd& x) const {
@@ -215,6 +226,52 @@ std::vector<Vec3> ContactTerm::gauss_point_normals(const VectorXd& x) const {
   return normals;
 }
 
+bool ContactTerm::CandidateList::covers(const std::vector<Vec3>& y) const {
+  if (origin.empty() || y.size() != origin.size()) return false;
+  const double limit = skin * skin;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!((y[i] - origin[i]).squaredNorm() <= limit)) return false;  // NaN: not covered
+  return true;
+}
+
+void ContactTerm::rebuild_candidates(const std::vector<Vec3>& y) {
+  const double r_out = potential_.parameters().r_out;
+  CandidateList& list = candidates_;
+  if (!(candidate_skin_ > 0.0)) return;  // the list is off (and stays empty)
+  list.skin = candidate_skin_;
+  // Two points each within the skin of their origins and closer than R_out now had origins
+  // closer than R_out + 2 skin.
+  const double radius = r_out + 2.0 * list.skin;
+  const SpatialHash hash(y, radius);
+  const int n = static_cast<int>(y.size());
+  list.origin = y;
+  list.begin.assign(n + 1, 0);
+  list.partners.clear();
+  for (int i = 0; i < n; ++i) {
+    hash.for_each_within(y[i], radius, [&](int j, double) {
+      if (passes_exclusions(i, j)) list.partners.push_back(j);
+    });
+    list.begin[i + 1] = static_cast<int>(list.partners.size());
+  }
+}
+
+template <class Visit>
+void ContactTerm::for_each_partner_within(const std::vector<Vec3>& y, const SpatialHash* hash,
+                                          int i, double radius, Visit&& visit) const {
+  if (hash) {
+    hash->for_each_within(y[i], radius, [&](int j, double squared) {
+      if (passes_exclusions(i, j)) visit(j, squared);
+    });
+    return;
+  }
+  const double limit = radius * radius;
+  for (int k = candidates_.begin[i]; k < candidates_.begin[i + 1]; ++k) {
+    const int j = candidates_.partners[k];
+    const double squared = (y[i] - y[j]).squaredNorm();
+    if (squared < limit) visit(j, squared);
+  }
+}
+
 void ContactTerm::update_state(const VectorXd& x) {
   std::vector<Vec3> positions = gauss_point_positions(x);
   for (const Vec3& p : positions) VP_CHECK(p.allFinite(), "accepted state is not finite");
@@ -223,6 +280,7 @@ void ContactTerm::update_state(const VectorXd& x) {
   admitted_partners_.assign(accepted_positions_.size(), {});
   admitted_log_.clear();
   admitted_before_last_ = 0;
+  if (!candidates_.covers(accepted_positions_)) rebuild_candidates(accepted_positions_);
 }
 
 bool ContactTerm::update_iterate(const VectorXd& x) {
@@ -232,11 +290,14 @@ bool ContactTerm::update_iterate(const VectorXd& x) {
     if (!p.allFinite()) return false;
   const std::vector<Vec3> normals = gauss_point_normals(x);
   const double r_out = potential_.parameters().r_out;
-  const SpatialHash hash(y, r_out);
+  if (!candidates_.covers(y)) rebuild_candidates(y);
+  std::optional<SpatialHash> hash;  // only with the list off
+  if (!candidates_.covers(y)) hash.emplace(y, r_out);
+  const SpatialHash* fallback = hash ? &*hash : nullptr;
   const int n = static_cast<int>(y.size());
   for (int i = 0; i < n; ++i)
-    hash.for_each_within(y[i], r_out, [&](int j, double) {
-      if (j <= i || !passes_exclusions(i, j) || passes_filter(i, j)) return;
+    for_each_partner_within(y, fallback, i, r_out, [&](int j, double) {
+      if (j <= i || passes_filter(i, j)) return;
       if (!faces(y[i] - y[j], normals[i], normals[j])) return;
       admitted_partners_[i].push_back(j);
       admitted_partners_[j].push_back(i);
@@ -301,7 +362,9 @@ double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
   for (const Vec3& p : y)
     if (!p.allFinite()) return kInfinity;
   const double r_out = potential_.parameters().r_out;
-  const SpatialHash hash(y, r_out);
+  std::optional<SpatialHash> hash;  // only where the candidate list does not cover y
+  if (!candidates_.covers(y)) hash.emplace(y, r_out);
+  const SpatialHash* fallback = hash ? &*hash : nullptr;
   const int element_count = static_cast<int>(elements_.size());
   std::vector<ElementResult> results(element_count);
   std::vector<Triplets> thread_triplets(hess ? omp_get_max_threads() : 0);
@@ -325,8 +388,8 @@ double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
       for (int i = a.first_point; i < a.first_point + a.point_count; ++i) {
         const std::array<double, 4>& n_i = shapes_[i].value;
         Mat3 point_hessian = Mat3::Zero();
-        hash.for_each_within(y[i], r_out, [&](int j, double) {
-          if (!admissible(i, j)) return;
+        for_each_partner_within(y, fallback, i, r_out, [&](int j, double) {
+          if (!passes_filter(i, j)) return;
           const int eb = point_element_[j];
           const PairEnergy pair = contact_pair_energy(y[i] - y[j], potential_);
           const double w = gauss_points_[i].weight * gauss_points_[j].weight;
@@ -412,6 +475,16 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
             faces(y1[i] - y1[j], n1[i], n1[j]));
   };
 
+  // Whether the pair comes within R_out on the step (pair_limit is 1 otherwise): the cheap
+  // test, run before the exclusions and normal tests.
+  auto approaches = [&](int i, int j) {
+    const Vec3 d0 = y0[i] - y0[j];
+    const Vec3 motion = (y1[i] - y0[i]) - (y1[j] - y0[j]);
+    const double a = motion.squaredNorm();
+    const double t = a > 0.0 ? std::clamp(-d0.dot(motion) / a, 0.0, 1.0) : 0.0;
+    return (d0 + t * motion).squaredNorm() < r_out * r_out;
+  };
+
   // The cap of one candidate pair (1 when it does not limit); symmetric in i and j.
   auto pair_limit = [&](int i, int j) {
     double alpha = 1.0;
@@ -446,6 +519,26 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     return alpha;
   };
 
+  // Both ends within the candidate list's skin: so is every point of the straight step
+  // (the distance to the origin is convex along it), and every pair that comes within R_out
+  // on the step is in the list.
+  if (candidates_.covers(y0) && candidates_.covers(y1)) {
+    double alpha = 1.0;
+#pragma omp parallel for schedule(static, 64) reduction(min : alpha) if (n > kParallelPoints)
+    for (int i = 0; i < n; ++i) {
+      const int ea = point_element_[i];
+      for (int k = candidates_.begin[i]; k < candidates_.begin[i + 1]; ++k) {
+        const int j = candidates_.partners[k];
+        if (point_element_[j] <= ea || !approaches(i, j)) continue;
+        if (!(passes_filter(i, j) || faces(y0[i] - y0[j], n0[i], n0[j]) ||
+              faces(y1[i] - y1[j], n1[i], n1[j])))
+          continue;
+        alpha = std::min(alpha, pair_limit(i, j));
+      }
+    }
+    return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
+  }
+
   // Broad phase on step midpoints. Two points whose distance falls below R_out somewhere
   // on the step have |m_i - m_j| < R_out + (|D_i| + |D_j|) / 2 (D the displacements). One
   // search radius for all, R_out + the largest move, makes a few fast points (a free edge
@@ -472,7 +565,7 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     if (fast[i]) continue;
     const int ea = point_element_[i];
     hash.for_each_within(midpoints[i], slow_radius, [&](int j, double) {
-      if (fast[j] || point_element_[j] <= ea || !limited(i, j)) return;
+      if (fast[j] || point_element_[j] <= ea || !approaches(i, j) || !limited(i, j)) return;
       alpha = std::min(alpha, pair_limit(i, j));
     });
   }
@@ -487,13 +580,14 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     const int ef = point_element_[f];
     hash.for_each_within_any(midpoints[f], r_out + 0.5 * (moves[f] + slow_move),
                              [&](int j, double) {
-                               if (fast[j] || !limited(f, j)) return;
+                               if (fast[j] || !approaches(f, j) || !limited(f, j)) return;
                                alpha = std::min(alpha, pair_limit(f, j));
                              });
     fast_hash.for_each_within(midpoints[f], r_out + 0.5 * (moves[f] + largest_move),
                               [&](int l, double) {
                                 const int g = fast_points[l];
-                                if (point_element_[g] <= ef || !limited(f, g)) return;
+                                if (point_element_[g] <= ef || !approaches(f, g) || !limited(f, g))
+                                  return;
                                 alpha = std::min(alpha, pair_limit(f, g));
                               });
   }

@@ -65,6 +65,8 @@
 
 namespace valveplan::fem {
 
+class SpatialHash;
+
 /// One contact Gauss point (reference data).
 struct ContactGaussPoint {
   int element = -1;                        ///< index into Mesh::shells
@@ -96,6 +98,11 @@ class ContactTerm final : public EnergyTerm {
  public:
   /// Fraction eta of max_step's rules (see max_step).
   static constexpr double step_distance_fraction = 0.5;
+  /// Default skin of the candidate list, as a fraction of R_out (see CandidateList): the
+  /// list then reaches 2 R_out, within the mesh size of the valves (so pairs on one sheet
+  /// stay excluded). Prolapse closure, time per pseudo-transient step: 0.24 s at 0.2,
+  /// 0.18 s at 0.5 and at 1.0 (two runs at a time on the 2-core machine).
+  static constexpr double candidate_skin_fraction = 0.5;
 
   /// `surfaces`: lists of indices into mesh.shells (an element in at most one surface);
   /// `self_contact`: whether pairs within one surface count (pairs between different
@@ -105,6 +112,12 @@ class ContactTerm final : public EnergyTerm {
               const ContactParameters& parameters);
 
   std::string_view name() const override { return "contact"; }
+
+  /// Skin [mm] of the candidate list (see CandidateList); <= 0 turns the list off (every
+  /// search then hashes all points). Takes effect at the next update_iterate/update_state.
+  void set_candidate_skin(double skin);
+  /// Whether the candidate list covers state x (the searches at x then use it).
+  bool candidates_cover(const VectorXd& x) const;
 
   /// E(x) [N mm] (see the file comment); +inf if two interacting points coincide or x is
   /// not finite at a Gauss point. x.size() >= 3 x mesh node count (extra DOFs ignored);
@@ -199,6 +212,32 @@ class ContactTerm final : public EnergyTerm {
   std::vector<std::vector<int>> admitted_partners_;
   std::vector<std::pair<int, int>> admitted_log_;  ///< (i, j), i < j, in admission order
   std::size_t admitted_before_last_ = 0;           ///< admitted_log_ size before the last call
+
+  /// A Verlet list: per Gauss point, every partner that passes the exclusions (rules 1-3,
+  /// which depend on the reference only) within R_out + 2 skin at the positions `origin`.
+  /// While no point has moved more than the skin from its origin, every pair closer than
+  /// R_out is in it, so evaluate(), update_iterate() and (when both ends of the step are
+  /// covered, hence the whole straight step) max_step() visit the list instead of a spatial
+  /// hash of all points and the exclusion tests of every neighbour on the same sheet.
+  /// Rebuilt by update_iterate() and update_state() when they find it stale; the const
+  /// members only read it and fall back to the hash where it does not cover the state.
+  struct CandidateList {
+    std::vector<Vec3> origin;
+    double skin = 0.0;
+    std::vector<int> begin{0};  ///< partners of point i: partners[begin[i] .. begin[i + 1])
+    std::vector<int> partners;
+    /// Whether every point of y lies within the skin of its origin.
+    bool covers(const std::vector<Vec3>& y) const;
+  };
+  void rebuild_candidates(const std::vector<Vec3>& y);
+  /// Calls visit(j, |y_i - y_j|^2) for every partner j of point i that passes the exclusions
+  /// with |y_i - y_j| < radius <= R_out: from the candidate list when `hash` is null (the list
+  /// then covers y), else from the hash (of y, cell >= radius).
+  template <class Visit>
+  void for_each_partner_within(const std::vector<Vec3>& y, const SpatialHash* hash, int i,
+                               double radius, Visit&& visit) const;
+  double candidate_skin_ = 0.0;  ///< [mm], set in the constructor
+  CandidateList candidates_;
 };
 
 /// Contact area [mm^2]: the current area of the Gauss points with non-zero traction

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 
 #include "fem/core/check.hpp"
 #include "fem/terms/contact_term.hpp"
@@ -266,6 +267,89 @@ TEST(ContactSheets, ResultDoesNotDependOnThreadCount) {
   Vec3 total = Vec3::Zero();
   for (int node = 0; node < sheets.mesh.node_count(); ++node) total += g1.segment<3>(3 * node);
   EXPECT_LT(total.norm(), 1e-12 * g1.norm());
+}
+
+/// Energy, gradient and Hessian (as one sparse matrix) of `term` at x.
+struct Evaluation {
+  double value = 0.0;
+  VectorXd gradient;
+  SparseMatrix hessian;
+};
+Evaluation evaluate_all(const ContactTerm& term, const VectorXd& x) {
+  Evaluation e;
+  e.gradient = VectorXd::Zero(x.size());
+  Triplets triplets;
+  e.value = term.evaluate(x, &e.gradient, &triplets);
+  e.hessian.resize(x.size(), x.size());
+  e.hessian.setFromTriplets(triplets.begin(), triplets.end());
+  return e;
+}
+
+TEST(ContactSheets, CandidateListGivesTheSpatialHashsResults) {
+  const TwoSheets sheets(16, 4.0, true);
+  ContactTerm listed(sheets.mesh, {sheets.lower, sheets.upper}, false, ContactParameters{});
+  ContactTerm hashed(sheets.mesh, {sheets.lower, sheets.upper}, false, ContactParameters{});
+  hashed.set_candidate_skin(0.0);
+  const VectorXd x0 = sheets.state(0.35, Vec3(0.03, 0.05, 0.0));
+  listed.update_state(x0);
+  hashed.update_state(x0);
+  // Points moved by up to 0.05 mm, and a sheet tilted by 0.06 mm over its width (pairs come
+  // within range and some fail the normal test at x0, so update_iterate admits pairs).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-0.025, 0.025);
+  VectorXd x = x0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += noise(rng);
+  for (int node = sheets.upper_first_node; node < sheets.mesh.node_count(); ++node)
+    x[3 * node + 2] -= 0.015 * sheets.mesh.nodes[node].x();
+  ASSERT_TRUE(listed.candidates_cover(x));
+  ASSERT_FALSE(hashed.candidates_cover(x));
+  EXPECT_EQ(listed.update_iterate(x), hashed.update_iterate(x));
+  const auto same = [](const Evaluation& a, const Evaluation& b) {
+    EXPECT_GT(b.value, 0.0);
+    EXPECT_NEAR(a.value, b.value, 1e-13 * b.value);
+    EXPECT_LT((a.gradient - b.gradient).norm(), 1e-13 * b.gradient.norm());
+    EXPECT_LT((a.hessian - b.hessian).norm(), 1e-13 * b.hessian.norm());
+  };
+  same(evaluate_all(listed, x), evaluate_all(hashed, x));
+  // A step within the skin (the list) and one beyond it (the hash in both).
+  VectorXd step = VectorXd::Zero(x.size());
+  for (int node = sheets.upper_first_node; node < sheets.mesh.node_count(); ++node)
+    step[3 * node + 2] = -0.05;
+  ASSERT_TRUE(listed.candidates_cover(x + step));
+  EXPECT_EQ(listed.max_step(x, x + step), hashed.max_step(x, x + step));
+  const VectorXd through = sheets.state(-1.0);
+  const double limit = hashed.max_step(x, through);
+  EXPECT_LT(limit, 1.0);
+  EXPECT_EQ(listed.max_step(x, through), limit);
+  // States beyond the skin fall back to the hash.
+  const VectorXd far = sheets.state(0.3, Vec3(0.3, 0.0, 0.0));
+  ASSERT_FALSE(listed.candidates_cover(far));
+  same(evaluate_all(listed, far), evaluate_all(hashed, far));
+}
+
+TEST(ContactSheets, CandidateListHoldsPairsThatBothCloseInByTheSkin) {
+  // From 0.95 mm apart (beyond R_out + skin, within R_out + 2 skin) each sheet moves 0.96
+  // skin towards the other: now 0.47 mm apart, every pair in range, still covered.
+  const TwoSheets sheets(8, 2.0, false);
+  const ContactParameters parameters;
+  const double skin = ContactTerm::candidate_skin_fraction * parameters.r_out;
+  const double start = parameters.r_out + 1.8 * skin, move = 0.96 * skin;
+  ContactTerm listed(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+  ContactTerm hashed(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+  hashed.set_candidate_skin(0.0);
+  const VectorXd x0 = sheets.state(start);
+  listed.update_state(x0);
+  hashed.update_state(x0);
+  VectorXd x = sheets.state(start - move);
+  for (int node = 0; node < sheets.upper_first_node; ++node) x[3 * node + 2] += move;
+  ASSERT_LT(start - 2.0 * move, parameters.r_out);
+  ASSERT_TRUE(listed.candidates_cover(x));
+  const Evaluation a = evaluate_all(listed, x), b = evaluate_all(hashed, x);
+  EXPECT_GT(b.value, 0.0);
+  EXPECT_NEAR(a.value, b.value, 1e-13 * b.value);
+  EXPECT_LT((a.gradient - b.gradient).norm(), 1e-13 * b.gradient.norm());
+  // The straight step there from x0 is limited the same way.
+  EXPECT_EQ(listed.max_step(x0, x), hashed.max_step(x0, x));
 }
 
 }  // namespace
