@@ -4,7 +4,7 @@
 // time shares of the energy terms, contact search, sparse assembly and factorization, and
 // the time of each clinical metric. Never fails on time.
 //   valveplan-bench-closure [--valve builtin:prolapse] [--mesh-size 1.0] [--damping C]
-//                           [--increment DT] [--rounds N] [--log on] [--out DIR]
+//                           [--increment DT] [--rounds N] [--log on] [--log-every N] [--out DIR]
 //                           [--set "generator_key = value"]...
 #include <omp.h>
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
   std::string valve_name = "builtin:prolapse";
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
-  int rounds = -1;
+  int rounds = -1, log_every = 50;
   bool log = false;
   std::string out, settings;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     if (key == "--increment") increment = std::stod(value);
     if (key == "--rounds") rounds = std::stoi(value);
     if (key == "--log") log = value == "on";
+    if (key == "--log-every") log_every = std::max(1, std::stoi(value));
     if (key == "--out") out = value;
     if (key == "--set") settings += value + "\n";
   }
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
   if (log)
     hooks.on_attempt = [&](const IncrementRecord& r) {
       // How the steps went: how many the contact step limit shortened, their median length,
-      // and where the residual stood every 50 accepted steps.
+      // and where the residual stood every `log_every` (50) accepted steps.
       const std::vector<double>& lengths = r.newton.step_lengths;
       std::vector<double> shortened;
       for (const double a : lengths)
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
           r.newton.message.c_str(), seconds_since(start));
       std::printf("    |r|:");
       const std::vector<double>& history = r.newton.residual_history;
-      for (std::size_t k = 0; k < history.size(); k += 50) std::printf(" %.1e", history[k]);
+      for (std::size_t k = 0; k < history.size(); k += log_every) std::printf(" %.1e", history[k]);
       std::printf("\n");
       std::fflush(stdout);
     };

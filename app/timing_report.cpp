@@ -10,13 +10,19 @@ void print_time_shares(const fem::Timings& timings, double total_seconds, const 
   std::printf("%sshares:", indent);
   for (const auto& [name, seconds] : timings.term_seconds)
     std::printf(" %s %.0f%% (%.2f s)", name.c_str(), percent(seconds), seconds);
+  std::printf(" | step limit (contact search) %.0f%% (", percent(timings.step_limit_seconds));
+  const char* separator = "";
+  for (const auto& [name, seconds] : timings.term_step_limit_seconds) {
+    if (seconds < 0.005) continue;  // terms without a step limit
+    std::printf("%s%s %.2f s", separator, name.c_str(), seconds);
+    separator = ", ";
+  }
   std::printf(
-      " | step limit (contact search) %.0f%% | sparse assembly %.0f%% (%.2f s) | factorization"
+      ") | sparse assembly %.0f%% (%.2f s) | factorization"
       " %.0f%% (%d, %.2f s) | solves %.0f%% (%.2f s) | %d evaluations\n",
-      percent(timings.step_limit_seconds), percent(timings.sparse_assembly_seconds),
-      timings.sparse_assembly_seconds, percent(timings.factorization_seconds),
-      timings.factorizations, timings.factorization_seconds, percent(timings.solve_seconds),
-      timings.solve_seconds, timings.evaluations);
+      percent(timings.sparse_assembly_seconds), timings.sparse_assembly_seconds,
+      percent(timings.factorization_seconds), timings.factorizations, timings.factorization_seconds,
+      percent(timings.solve_seconds), timings.solve_seconds, timings.evaluations);
 }
 
 void print_linear_algebra(const fem::Timings& timings, const char* indent) {

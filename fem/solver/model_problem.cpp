@@ -106,9 +106,16 @@ double ModelProblem::max_step(const VectorXd& y0, const VectorXd& y1) const {
   const VectorXd x0 = model_.full_state(y0, time_);
   const VectorXd x1 = model_.full_state(y1, time_);
   double limit = 1.0;
+  const auto limit_of = [&](const EnergyTerm& term) {
+    const auto term_start = std::chrono::steady_clock::now();
+    limit = std::min(limit, term.max_step(x0, x1));
+    if (timings_)
+      timings_->term_step_limit_seconds[std::string(term.name())] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - term_start).count();
+  };
   for (const auto& entry : model_.terms())
-    if (entry.active) limit = std::min(limit, entry.term->max_step(x0, x1));
-  for (const EnergyTerm* term : extra_) limit = std::min(limit, term->max_step(x0, x1));
+    if (entry.active) limit_of(*entry.term);
+  for (const EnergyTerm* term : extra_) limit_of(*term);
   if (timings_)
     timings_->step_limit_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -12,6 +12,7 @@ struct Timings {
   std::map<std::string, double> term_seconds;  ///< evaluate() time by term name [s]
   double sparse_assembly_seconds = 0.0;        ///< triplets -> compressed matrix [s]
   double step_limit_seconds = 0.0;             ///< max_step() of the terms (contact search) [s]
+  std::map<std::string, double> term_step_limit_seconds;  ///< max_step() time by term name [s]
   double factorization_seconds = 0.0;          ///< symbolic + numeric factorization [s]
   double solve_seconds = 0.0;                  ///< back-substitution / GMRES [s]
   int evaluations = 0;                         ///< problem evaluations

@@ -22,7 +22,19 @@ std::vector<int> sorted_by_low_x(const std::vector<Box>& boxes) {
   return order;
 }
 
-void sort_pairs(std::vector<std::array<int, 2>>* pairs) { std::sort(pairs->begin(), pairs->end()); }
+// Lexicographic order in O(k + n): a counting sort by first index (stable), then each run
+// of one first index sorted by the second (runs are short: a box's partners).
+void sort_pairs(std::vector<std::array<int, 2>>* pairs, std::size_t first_count) {
+  std::vector<std::size_t> begin(first_count + 1, 0);
+  for (const auto& p : *pairs) ++begin[p[0] + 1];
+  for (std::size_t i = 0; i < first_count; ++i) begin[i + 1] += begin[i];
+  std::vector<std::array<int, 2>> sorted(pairs->size());
+  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+  for (const auto& p : *pairs) sorted[fill[p[0]]++] = p;
+  for (std::size_t i = 0; i < first_count; ++i)
+    std::sort(sorted.begin() + begin[i], sorted.begin() + begin[i + 1]);
+  pairs->swap(sorted);
+}
 
 }  // namespace
 
@@ -47,7 +59,7 @@ std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a,
     for (; k < static_cast<long>(a.size()) && low_a[k] <= box.high[0]; ++k)
       if (overlap_yz(box, a[order_a[k]])) pairs.push_back({order_a[k], j});
   }
-  sort_pairs(&pairs);
+  sort_pairs(&pairs, a.size());
   return pairs;
 }
 
@@ -60,7 +72,7 @@ std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a) {
       if (overlap_yz(box, a[order[l]]))
         pairs.push_back({std::min(order[k], order[l]), std::max(order[k], order[l])});
   }
-  sort_pairs(&pairs);
+  sort_pairs(&pairs, a.size());
   return pairs;
 }
 

@@ -23,10 +23,9 @@ std::array<Vec3, 4> gather(const VectorXd& x, const std::array<int, 4>& nodes) {
           node_position(x, nodes[3])};
 }
 
-/// Conservative advancement along y(t) = y0 + t dy, t in [0, 1], for one pair: the first t
-/// (from below, to within 10 % of the target) at which its distance may reach `target`, or 1.
-double advance(const std::array<Vec3, 4>& y0, const std::array<Vec3, 4>& dy, bool edge_edge,
-               double d0, double target) {
+/// A bound on |d'(t)| of a pair's distance along y(t) = y0 + t dy: the largest speed of
+/// each primitive's points relative to the pair's mean motion, summed.
+double relative_speed_bound(const std::array<Vec3, 4>& dy, bool edge_edge) {
   const Vec3 mean = 0.25 * (dy[0] + dy[1] + dy[2] + dy[3]);
   const int split = edge_edge ? 2 : 1;  // first primitive's points are [0, split)
   double first = 0.0, second = 0.0;
@@ -37,7 +36,30 @@ double advance(const std::array<Vec3, 4>& y0, const std::array<Vec3, 4>& dy, boo
     else
       second = std::max(second, speed);
   }
-  const double bound = first + second;  // >= |d'(t)|
+  return first + second;
+}
+
+/// The gap between the two primitives' bounding boxes (a lower bound on their distance).
+double box_gap(const std::array<Vec3, 4>& y, bool edge_edge) {
+  const int split = edge_edge ? 2 : 1;
+  Vec3 low_a = y[0], high_a = y[0], low_b = y[split], high_b = y[split];
+  for (int k = 1; k < split; ++k) {
+    low_a = low_a.cwiseMin(y[k]);
+    high_a = high_a.cwiseMax(y[k]);
+  }
+  for (int k = split + 1; k < 4; ++k) {
+    low_b = low_b.cwiseMin(y[k]);
+    high_b = high_b.cwiseMax(y[k]);
+  }
+  const Vec3 gap = (low_b - high_a).cwiseMax(low_a - high_b).cwiseMax(Vec3::Zero());
+  return gap.norm();
+}
+
+/// Conservative advancement along y(t) = y0 + t dy, t in [0, 1], for one pair: the first t
+/// (from below, to within 10 % of the target) at which its distance may reach `target`, or 1.
+/// `bound` is relative_speed_bound(dy, edge_edge).
+double advance(const std::array<Vec3, 4>& y0, const std::array<Vec3, 4>& dy, bool edge_edge,
+               double d0, double target, double bound) {
   double t = 0.0, d = d0;
   for (int round = 0; round < 128; ++round) {
     if (d - target >= bound * (1.0 - t)) return 1.0;  // cannot reach the target before t = 1
@@ -201,18 +223,27 @@ double SurfaceBarrierTerm::max_step(const VectorXd& x0, const VectorXd& x1) cons
   const Candidates c =
       candidates({&x0, &x1}, 0.5 * step_distance_fraction * parameters_.distance);
   double limit = 1.0;
+  // A pair whose distance d0 cannot fall by (1 - eta) d0 on the step (it would need more
+  // relative speed than the bound) is not advanced: its target is at most eta d0, so
+  // advance() would return 1. The boxes' gap, a lower bound on d0, settles most pairs
+  // before the exact distance and the reference distance of the pair's own d-hat.
+  const double keep = 1.0 - step_distance_fraction;
   auto visit = [&](const std::array<int, 4>& nodes, bool edge_edge) {
     const std::array<Vec3, 4> y0 = gather(x0, nodes), y1 = gather(x1, nodes);
+    std::array<Vec3, 4> dy;
+    for (int k = 0; k < 4; ++k) dy[k] = y1[k] - y0[k];
+    const double bound = relative_speed_bound(dy, edge_edge);
+    const double gap = box_gap(y0, edge_edge);
+    if (gap > 0.0 && keep * gap >= bound) return;
     const double d0 = std::sqrt(pair_distance(y0, edge_edge, false).squared);
     if (!(d0 > 0.0)) {
       limit = 0.0;
       return;
     }
+    if (keep * d0 >= bound) return;
     const double target =
         step_distance_fraction * std::min(d0, pair_parameters(nodes, edge_edge).distance);
-    std::array<Vec3, 4> dy;
-    for (int k = 0; k < 4; ++k) dy[k] = y1[k] - y0[k];
-    limit = std::min(limit, advance(y0, dy, edge_edge, d0, target));
+    limit = std::min(limit, advance(y0, dy, edge_edge, d0, target, bound));
   };
   for (const auto& pair : c.point_triangle) visit(point_triangle_nodes(pair), false);
   for (const auto& pair : c.edge_edge) visit(edge_edge_nodes(pair), true);
