@@ -519,70 +519,90 @@ double ContactTerm::max_step(const VectorXd& x0, const VectorXd& x1) const {
     return alpha;
   };
 
-  // Both ends within the candidate list's skin: so is every point of the straight step
-  // (the distance to the origin is convex along it), and every pair that comes within R_out
-  // on the step is in the list.
-  if (candidates_.covers(y0) && candidates_.covers(y1)) {
-    double alpha = 1.0;
+  // Points within the candidate list's skin at both ends of the step ("listed") stay
+  // within it all along the straight step (the distance to the origin is convex along it),
+  // so every pair of two listed points that comes within R_out on the step is in the list.
+  std::vector<char> listed(n, 0);
+  int unlisted = n;
+  if (static_cast<int>(candidates_.origin.size()) == n) {
+    const double skin_squared = candidates_.skin * candidates_.skin;
+    for (int i = 0; i < n; ++i) {
+      listed[i] = (y0[i] - candidates_.origin[i]).squaredNorm() <= skin_squared &&
+                  (y1[i] - candidates_.origin[i]).squaredNorm() <= skin_squared;
+      unlisted -= listed[i];
+    }
+  }
+  const bool use_list = unlisted <= n / 10;
+
+  // The other pairs by a broad phase on step midpoints. Two points whose distance falls
+  // below R_out somewhere on the step have |m_i - m_j| < R_out + (|D_i| + |D_j|) / 2 (D the
+  // displacements). One search radius for all, R_out + the largest move, makes a few fast
+  // points (a free edge swinging by millimetres in an early Newton step) inflate every query
+  // to thousands of candidates; so the "slow" points share a grid of cell R_out + s (s their
+  // largest move) and the "fast" ones search with their own radius: against the slow ones
+  // R_out + (|D_f| + s) / 2, against each other R_out + (|D_f| + the largest) / 2. With the
+  // list, the slow points are the listed ones (and their pairs come from the list); without
+  // it, the slowest 90 %.
+  std::vector<char> fast(n, 0);
+  double slow_move = 0.0;
+  if (use_list) {
+    for (int i = 0; i < n; ++i) {
+      fast[i] = !listed[i];
+      if (listed[i]) slow_move = std::max(slow_move, moves[i]);
+    }
+  } else {
+    std::vector<double> sorted_moves = moves;
+    const auto percentile = sorted_moves.begin() + (9 * (n - 1)) / 10;
+    std::nth_element(sorted_moves.begin(), percentile, sorted_moves.end());
+    slow_move = *percentile;
+    for (int i = 0; i < n; ++i) fast[i] = moves[i] > slow_move;
+  }
+  std::vector<int> fast_points;
+  for (int i = 0; i < n; ++i)
+    if (fast[i]) fast_points.push_back(i);
+  const int fast_count = static_cast<int>(fast_points.size());
+  const double slow_radius = r_out + slow_move;
+  std::optional<SpatialHash> hash;
+  if (!use_list || fast_count > 0) hash.emplace(midpoints, slow_radius);
+  double alpha = 1.0;
+  if (use_list) {
 #pragma omp parallel for schedule(static, 64) reduction(min : alpha) if (n > kParallelPoints)
     for (int i = 0; i < n; ++i) {
+      if (fast[i]) continue;
       const int ea = point_element_[i];
       for (int k = candidates_.begin[i]; k < candidates_.begin[i + 1]; ++k) {
         const int j = candidates_.partners[k];
-        if (point_element_[j] <= ea || !approaches(i, j)) continue;
+        if (fast[j] || point_element_[j] <= ea || !approaches(i, j)) continue;
         if (!(passes_filter(i, j) || faces(y0[i] - y0[j], n0[i], n0[j]) ||
               faces(y1[i] - y1[j], n1[i], n1[j])))
           continue;
         alpha = std::min(alpha, pair_limit(i, j));
       }
     }
-    return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
-  }
-
-  // Broad phase on step midpoints. Two points whose distance falls below R_out somewhere
-  // on the step have |m_i - m_j| < R_out + (|D_i| + |D_j|) / 2 (D the displacements). One
-  // search radius for all, R_out + the largest move, makes a few fast points (a free edge
-  // swinging by millimetres in an early Newton step) inflate every query to thousands of
-  // candidates; so the slowest 90 % ("slow", move <= the 90th percentile s) share a grid
-  // of cell R_out + s, and the fast 10 % search with their own radius: against the slow
-  // ones R_out + (|D_f| + s) / 2, against each other R_out + (|D_f| + the largest) / 2.
-  std::vector<double> sorted_moves = moves;
-  const auto percentile = sorted_moves.begin() + (9 * (n - 1)) / 10;
-  std::nth_element(sorted_moves.begin(), percentile, sorted_moves.end());
-  const double slow_move = *percentile;
-  std::vector<int> fast_points;
-  std::vector<char> fast(n, 0);
-  for (int i = 0; i < n; ++i)
-    if (moves[i] > slow_move) {
-      fast[i] = 1;
-      fast_points.push_back(i);
-    }
-  const double slow_radius = r_out + slow_move;
-  const SpatialHash hash(midpoints, slow_radius);
-  double alpha = 1.0;
+  } else {
 #pragma omp parallel for schedule(static, 64) reduction(min : alpha) if (n > kParallelPoints)
-  for (int i = 0; i < n; ++i) {
-    if (fast[i]) continue;
-    const int ea = point_element_[i];
-    hash.for_each_within(midpoints[i], slow_radius, [&](int j, double) {
-      if (fast[j] || point_element_[j] <= ea || !approaches(i, j) || !limited(i, j)) return;
-      alpha = std::min(alpha, pair_limit(i, j));
-    });
+    for (int i = 0; i < n; ++i) {
+      if (fast[i]) continue;
+      const int ea = point_element_[i];
+      hash->for_each_within(midpoints[i], slow_radius, [&](int j, double) {
+        if (fast[j] || point_element_[j] <= ea || !approaches(i, j) || !limited(i, j)) return;
+        alpha = std::min(alpha, pair_limit(i, j));
+      });
+    }
   }
+  if (fast_count == 0) return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
   std::vector<Vec3> fast_midpoints;
   for (const int f : fast_points) fast_midpoints.push_back(midpoints[f]);
-  const int fast_count = static_cast<int>(fast_points.size());
-  if (fast_count == 0) return std::clamp(alpha, std::numeric_limits<double>::min(), 1.0);
   const SpatialHash fast_hash(fast_midpoints, r_out + largest_move);
 #pragma omp parallel for schedule(dynamic, 8) reduction(min : alpha) if (fast_count > 256)
   for (int k = 0; k < fast_count; ++k) {
     const int f = fast_points[k];
     const int ef = point_element_[f];
-    hash.for_each_within_any(midpoints[f], r_out + 0.5 * (moves[f] + slow_move),
-                             [&](int j, double) {
-                               if (fast[j] || !approaches(f, j) || !limited(f, j)) return;
-                               alpha = std::min(alpha, pair_limit(f, j));
-                             });
+    hash->for_each_within_any(midpoints[f], r_out + 0.5 * (moves[f] + slow_move),
+                              [&](int j, double) {
+                                if (fast[j] || !approaches(f, j) || !limited(f, j)) return;
+                                alpha = std::min(alpha, pair_limit(f, j));
+                              });
     fast_hash.for_each_within(midpoints[f], r_out + 0.5 * (moves[f] + largest_move),
                               [&](int l, double) {
                                 const int g = fast_points[l];

@@ -321,6 +321,14 @@ TEST(ContactSheets, CandidateListGivesTheSpatialHashsResults) {
   const double limit = hashed.max_step(x, through);
   EXPECT_LT(limit, 1.0);
   EXPECT_EQ(listed.max_step(x, through), limit);
+  // One node of the upper sheet thrown through the lower one: its points leave the skin,
+  // the others stay listed (their pairs from the list, the thrown ones' by the hash).
+  VectorXd poke = x;
+  poke[3 * (sheets.upper_first_node + 17 * 8 + 8) + 2] -= 1.0;
+  ASSERT_FALSE(listed.candidates_cover(poke));
+  const double poked = hashed.max_step(x, poke);
+  EXPECT_LT(poked, 1.0);
+  EXPECT_EQ(listed.max_step(x, poke), poked);
   // States beyond the skin fall back to the hash.
   const VectorXd far = sheets.state(0.3, Vec3(0.3, 0.0, 0.0));
   ASSERT_FALSE(listed.candidates_cover(far));
