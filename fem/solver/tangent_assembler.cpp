@@ -76,11 +76,14 @@ class ColumnPatternBuilder {
 
 }  // namespace
 
-void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count) {
+void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_count,
+                               const SparseMatrix* plan, SparseMatrix* pattern) {
   // Counting sort of the kept triplets by column, then per column the distinct rows in
-  // order: the compressed pattern and every triplet's slot, without sorting triplets.
+  // order (the plan's first, when there is one): the compressed pattern and every
+  // triplet's slot (and every plan entry's), without sorting triplets.
   const size_t count = triplets_.size();
   VP_CHECK(count <= UINT32_MAX, "too many Hessian triplets for one plan");
+  VP_CHECK(!plan || plan->cols() == free_count, "plan and triplets over different free DOFs");
   keys_.resize(count);
   for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
   slots_.assign(count, -1);
@@ -97,19 +100,27 @@ void TangentAssembler::rebuild(const std::vector<int>& free_index, int free_coun
     const int i = free_index[t.row()], j = free_index[t.col()];
     if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
   }
-  ColumnPatternBuilder builder(free_count, column_begin.back());
+  const int* plan_outer = plan ? plan->outerIndexPtr() : nullptr;
+  const int* plan_inner = plan ? plan->innerIndexPtr() : nullptr;
+  plan_to_union_.assign(plan ? plan->nonZeros() : 0, -1);
+  ColumnPatternBuilder builder(free_count, plan_to_union_.size() + column_begin.back());
   for (int j = 0; j < free_count; ++j) {
+    if (plan)
+      for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p) builder.offer(plan_inner[p]);
     for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p)
       builder.offer(free_index[triplets_[by_column[p]].row()]);
     builder.close_column();
+    if (plan)
+      for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p)
+        plan_to_union_[p] = builder.slot(plan_inner[p]);
     for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
       const size_t k = by_column[p];
       slots_[k] = builder.slot(free_index[triplets_[k].row()]);
     }
   }
-  builder.write(&pattern_);
+  builder.write(pattern);
   free_count_ = free_count;
-  keys_for_ = KeysFor::triplet_plan;
+  keys_for_ = plan ? KeysFor::union_plan : KeysFor::triplet_plan;
 }
 
 bool TangentAssembler::same_keys() const {
@@ -122,53 +133,11 @@ bool TangentAssembler::same_keys() const {
 void TangentAssembler::assemble(const std::vector<int>& free_index, int free_count,
                                 SparseMatrix* matrix) {
   reused_ = keys_for_ == KeysFor::triplet_plan && free_count == free_count_ && same_keys();
-  if (!reused_) rebuild(free_index, free_count);
+  if (!reused_) rebuild(free_index, free_count, nullptr, &pattern_);
   take_pattern(pattern_, matrix);
   double* values = matrix->valuePtr();
   for (size_t k = 0; k < triplets_.size(); ++k)
     if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
-}
-
-void TangentAssembler::rebuild_union(const std::vector<int>& free_index, int free_count) {
-  // As rebuild(), with each column's rows of the plan offered first.
-  const size_t count = triplets_.size();
-  VP_CHECK(count <= UINT32_MAX, "too many Hessian triplets for one plan");
-  VP_CHECK(plan_pattern_.cols() == free_count, "plan and triplets over different free DOFs");
-  keys_.resize(count);
-  for (size_t k = 0; k < count; ++k) keys_[k] = key_of(triplets_[k]);
-  slots_.assign(count, -1);
-  std::vector<size_t> column_begin(free_count + 1, 0);
-  for (const Triplet& t : triplets_) {
-    const int i = free_index[t.row()], j = free_index[t.col()];
-    if (i >= 0 && j >= 0) ++column_begin[j + 1];
-  }
-  for (int j = 0; j < free_count; ++j) column_begin[j + 1] += column_begin[j];
-  std::vector<size_t> fill(column_begin.begin(), column_begin.end() - 1);
-  std::vector<std::uint32_t> by_column(column_begin.back());
-  for (size_t k = 0; k < count; ++k) {
-    const Triplet& t = triplets_[k];
-    const int i = free_index[t.row()], j = free_index[t.col()];
-    if (i >= 0 && j >= 0) by_column[fill[j]++] = static_cast<std::uint32_t>(k);
-  }
-  const int* plan_outer = plan_pattern_.outerIndexPtr();
-  const int* plan_inner = plan_pattern_.innerIndexPtr();
-  plan_to_union_.assign(plan_pattern_.nonZeros(), -1);
-  ColumnPatternBuilder builder(free_count, plan_pattern_.nonZeros() + column_begin.back());
-  for (int j = 0; j < free_count; ++j) {
-    for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p) builder.offer(plan_inner[p]);
-    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p)
-      builder.offer(free_index[triplets_[by_column[p]].row()]);
-    builder.close_column();
-    for (int p = plan_outer[j]; p < plan_outer[j + 1]; ++p)
-      plan_to_union_[p] = builder.slot(plan_inner[p]);
-    for (size_t p = column_begin[j]; p < column_begin[j + 1]; ++p) {
-      const size_t k = by_column[p];
-      slots_[k] = builder.slot(free_index[triplets_[k].row()]);
-    }
-  }
-  builder.write(&union_pattern_);
-  free_count_ = free_count;
-  keys_for_ = KeysFor::union_plan;
 }
 
 bool TangentAssembler::begin_mixed(const std::vector<Contribution>& terms,
@@ -193,7 +162,7 @@ bool TangentAssembler::begin_mixed(const std::vector<Contribution>& terms,
 void TangentAssembler::assemble_mixed(const std::vector<int>& free_index, int free_count,
                                       SparseMatrix* matrix) {
   reused_ = keys_for_ == KeysFor::union_plan && free_count == free_count_ && same_keys();
-  if (!reused_) rebuild_union(free_index, free_count);
+  if (!reused_) rebuild(free_index, free_count, &plan_pattern_, &union_pattern_);
   take_pattern(union_pattern_, matrix);
   double* values = matrix->valuePtr();
   for (size_t p = 0; p < plan_values_.size(); ++p) values[plan_to_union_[p]] += plan_values_[p];

@@ -74,9 +74,11 @@ class TangentAssembler {
   bool reused() const { return reused_; }
 
  private:
-  void rebuild(const std::vector<int>& free_index, int free_count);
+  // The pattern of triplets() (united with `plan`'s when non-null, plan_to_union_ then
+  // giving where each plan entry sits) into *pattern, and every triplet's slot in it.
+  void rebuild(const std::vector<int>& free_index, int free_count, const SparseMatrix* plan,
+               SparseMatrix* pattern);
   bool same_keys() const;
-  void rebuild_union(const std::vector<int>& free_index, int free_count);
   void build_scatter_plan(const std::vector<Contribution>& terms,
                           const std::vector<int>& free_index);
   Triplets triplets_;

@@ -332,10 +332,13 @@ bool ContactTerm::passes_exclusions(int i, int j) const {
   const Element& a = elements_[element_i];
   const Element& b = elements_[element_j];
   if (a.surface == b.surface && !self_contact_) return false;
-  if (share_node(a.nodes, a.node_count, b.nodes, b.node_count)) return false;
+  // The reference distance first: it rejects the neighbours on the same sheet, most of
+  // the pairs a search meets, in one subtraction.
   const double mesh_size = std::max(a.size, b.size);
-  return (gauss_points_[i].reference_position - gauss_points_[j].reference_position)
-             .squaredNorm() >= mesh_size * mesh_size;
+  if ((gauss_points_[i].reference_position - gauss_points_[j].reference_position).squaredNorm() <
+      mesh_size * mesh_size)
+    return false;
+  return !share_node(a.nodes, a.node_count, b.nodes, b.node_count);
 }
 
 bool ContactTerm::faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const {
