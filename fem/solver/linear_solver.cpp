@@ -130,6 +130,7 @@ struct LinearSolver::Impl {
   bool using_lu = false;
   double shift = 0.0;
   int last_rung = -1;  // rung of the shift ladder the last factorization used (-1: none)
+  int last_shifted_rung = -1;  // the last rung >= 0 used (-1: none yet)
   // Pattern of the last analysed matrix (for symbolic reuse).
   std::vector<int> outer, inner;
   bool analysed = false;
@@ -309,9 +310,9 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   // - 1; the lowest rung that factors is used. K + s I factors for every s above -lambda_min
   // and for none below, so the search need not climb from the bottom every time: it starts
   // one rung below the last factorization's (the needed shift changes slowly along a Newton
-  // solve) and climbs, or steps down and then bisects, to the same rung a climb from the
-  // bottom finds, in about two attempts instead of one per rung below it (a failed attempt
-  // costs up to a whole factorization).
+  // solve) and climbs (see below), or steps down and then bisects, to the same rung a climb
+  // from the bottom finds, in about two attempts instead of one per rung below it (a failed
+  // attempt costs up to a whole factorization).
   const int top = allow_shift ? s.options.max_shift_attempts - 1 : -1;
   auto shift_of = [&](int rung) {
     double shift = 1e-10 * mean_diagonal;  // by repeated x10, as the climb from the bottom
@@ -329,11 +330,21 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
     (s.cholesky.info() == Eigen::Success ? factored : failed) = rung;
   };
   attempt(std::clamp(s.last_rung - 1, -1, top));
-  bool stepped_down = false;
+  bool stepped_down = false, hinted = false;
+  int stride = 1;
   while (factored - failed > 1) {
     int next = (failed + factored) / 2;  // both known: bisect
     if (factored > top) {
-      next = failed + 1;  // nothing factored yet: climb
+      // Nothing factored yet: climb, first to just below the last shifted rung (after
+      // unshifted factorizations the need for a shift comes back near it), then in strides
+      // that double, so that a climb from the bottom takes a few attempts, not one per rung.
+      if (!hinted && s.last_shifted_rung - 1 > failed) {
+        next = s.last_shifted_rung - 1;
+        hinted = true;
+      } else {
+        next = std::min(failed + stride, top);
+        stride *= 2;
+      }
     } else if (failed < -1) {
       next = stepped_down ? -1 : factored - 1;  // nothing failed yet: one rung down, then none
       stepped_down = true;
@@ -344,6 +355,7 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   const bool factors = factored <= top && s.cholesky.info() == Eigen::Success;
   s.shift = factors ? shift_of(factored) : 0.0;
   s.last_rung = factors ? factored : -1;
+  if (factors && factored >= 0) s.last_shifted_rung = factored;
   report.positive_definite = factors && factored == -1;
   if (s.cholesky.info() != Eigen::Success) {
     // Indefinite beyond repair by shifting (or shifting not allowed): LU on the full matrix.

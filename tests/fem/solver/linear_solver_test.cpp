@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <array>
 #include <random>
@@ -133,9 +134,29 @@ TEST(LinearSolver, IndefiniteMatrixIsShifted) {
   EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
 }
 
+// The shift of the ladder's lowest rung on which CHOLMOD factors `a` (none, then
+// 1e-10 mean|diag| x 10^k, k < 12), found by trying every rung from the bottom; -1 if none
+// (the solver then falls back to LU).
+double lowest_factoring_shift(const SparseMatrix& a) {
+  double mean_diagonal = a.diagonal().cwiseAbs().mean();
+  if (!(mean_diagonal > 0.0)) mean_diagonal = 1.0;  // as the solver does
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper> cholesky;
+  cholesky.analyzePattern(a);
+  double shift = 1e-10 * mean_diagonal;
+  for (int rung = -1; rung < 12; ++rung) {
+    const double s = rung < 0 ? 0.0 : shift;
+    if (rung >= 0) shift *= 10.0;
+    cholesky.setShift(s);
+    cholesky.factorize(a);
+    if (cholesky.info() == Eigen::Success) return s;
+  }
+  return -1.0;
+}
+
 TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
   // Eigenvalues in (-0.9, 3.1), mean diagonal 1.1: the ladder 1.1e-10 x 10^k first factors
-  // at k = 10 (shift 1.1): the unshifted attempt and 11 shifted ones from the bottom.
+  // at k = 10 (shift 1.1). From the bottom, in doubling strides: rungs -1, 0, 2, 6 fail,
+  // 11 factors, then bisection: 8 and 9 fail, 10 factors.
   const SparseMatrix indefinite = laplacian(50, -0.9);
   Timings timings;
   LinearSolver solver;
@@ -143,24 +164,32 @@ TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
   LinearSolveReport f = solver.factorize(indefinite, true);
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.shift, 1.1, 1e-9);
-  EXPECT_EQ(timings.cholesky_attempts, 12);
+  EXPECT_EQ(f.shift, lowest_factoring_shift(indefinite));
+  EXPECT_EQ(timings.cholesky_attempts, 8);
   // Again: one rung below fails, the last rung factors.
   f = solver.factorize(indefinite, true);
   EXPECT_NEAR(f.shift, 1.1, 1e-9);
-  EXPECT_EQ(timings.cholesky_attempts, 14);
+  EXPECT_EQ(timings.cholesky_attempts, 10);
   // A positive definite matrix: rung 9 and 8 factor, then no shift at all.
   f = solver.factorize(laplacian(50, 0.2), true);
   EXPECT_TRUE(f.positive_definite);
   EXPECT_EQ(f.shift, 0.0);
-  EXPECT_EQ(timings.cholesky_attempts, 17);
-  // Along any sequence the shift is the one a solver without history finds (the climb from
-  // the bottom), here for matrices needing anything from no shift to the top rungs.
+  EXPECT_EQ(timings.cholesky_attempts, 13);
+  // The indefinite one again, after the unshifted one: no shift fails, rung 9 (just below
+  // the last shifted rung) fails, 10 factors.
+  f = solver.factorize(indefinite, true);
+  EXPECT_NEAR(f.shift, 1.1, 1e-9);
+  EXPECT_EQ(timings.cholesky_attempts, 16);
+  // Along any sequence the shift is the lowest rung that factors (every rung tried from the
+  // bottom), and the factor the one of a solver without history, here for matrices needing
+  // anything from no shift to the top rungs.
   for (const double offset :
        {-0.5, -0.45, -1e-3, 0.1, -2.0, -1e-6, -0.9, -0.05, -1e-3, -3.0, -1e-9, 0.5, -0.3, -0.31}) {
     const SparseMatrix a = laplacian(50, offset);
     LinearSolver fresh;
     const LinearSolveReport expected = fresh.factorize(a, true);
     f = solver.factorize(a, true);
+    EXPECT_EQ(f.used_lu ? -1.0 : f.shift, lowest_factoring_shift(a)) << offset;
     ASSERT_EQ(f.ok, expected.ok) << offset;
     EXPECT_EQ(f.shift, expected.shift) << offset;
     EXPECT_EQ(f.positive_definite, expected.positive_definite) << offset;
