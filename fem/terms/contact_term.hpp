@@ -129,8 +129,10 @@ class ContactTerm final : public EnergyTerm {
   /// admissible pairs whose distance falls below R_out somewhere on the step, found with
   /// the broad phase on step midpoints: min_t |d(t)| < R_out implies
   /// |d(1/2)| < R_out + (m_i + m_j) / 2, m the Gauss points' displacements over the step;
-  /// the 90 % slowest points share a grid of cell R_out + their largest m, the others
-  /// search with radii from their own m (see the source). For each candidate, alpha is
+  /// the pairs of points within the candidate list's skin at both ends come from the list
+  /// when at most 10 % are not, and those 10 % search the grid; otherwise the 90 % slowest
+  /// points share a grid of cell R_out + their largest m, the others search with radii
+  /// from their own m (see the source). For each candidate, alpha is
   /// capped so that
   ///  (a) |d(t)| stays >= eta min(|d0|, R_out) (no pair closes more than half its gap,
   ///      counted from R_out for pairs that start out of range), and
@@ -216,9 +218,10 @@ class ContactTerm final : public EnergyTerm {
   /// A Verlet list: per Gauss point, every partner that passes the exclusions (rules 1-3,
   /// which depend on the reference only) within R_out + 2 skin at the positions `origin`.
   /// While no point has moved more than the skin from its origin, every pair closer than
-  /// R_out is in it, so evaluate(), update_iterate() and (when both ends of the step are
-  /// covered, hence the whole straight step) max_step() visit the list instead of a spatial
-  /// hash of all points and the exclusion tests of every neighbour on the same sheet.
+  /// R_out is in it, so evaluate() and update_iterate() visit the list instead of a spatial
+  /// hash of all points and the exclusion tests of every neighbour on the same sheet; so
+  /// does max_step() for the pairs of points within the skin at both ends of the step
+  /// (hence along all of it), when at most 10 % of the points are not.
   /// Rebuilt by update_iterate() and update_state() when they find it stale; the const
   /// members only read it and fall back to the hash where it does not cover the state.
   struct CandidateList {
