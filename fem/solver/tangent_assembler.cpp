@@ -149,10 +149,7 @@ bool TangentAssembler::begin_mixed(const std::vector<Contribution>& terms,
   for (const Contribution& c : terms)
     if (c.term->has_fixed_hessian_pattern()) fixed.push_back(c);
   if (fixed.empty() || fixed.size() == terms.size()) return false;
-  bool same_plan = fixed.size() == plan_terms_.size() && free_index == plan_free_index_;
-  for (size_t k = 0; same_plan && k < fixed.size(); ++k)
-    same_plan = fixed[k].term == plan_terms_[k];
-  if (!same_plan) build_scatter_plan(fixed, free_index);
+  if (!plan_matches(fixed, free_index)) build_scatter_plan(fixed, free_index);
   plan_values_.assign(plan_pattern_.nonZeros(), 0.0);
   scatter_values_ = plan_values_.data();
   for (const Contribution& c : fixed) scatter_weights_.push_back(c.weight);
@@ -168,6 +165,14 @@ void TangentAssembler::assemble_mixed(const std::vector<int>& free_index, int fr
   for (size_t p = 0; p < plan_values_.size(); ++p) values[plan_to_union_[p]] += plan_values_[p];
   for (size_t k = 0; k < triplets_.size(); ++k)
     if (slots_[k] >= 0) values[slots_[k]] += triplets_[k].value();
+}
+
+bool TangentAssembler::plan_matches(const std::vector<Contribution>& terms,
+                                    const std::vector<int>& free_index) const {
+  if (terms.size() != plan_terms_.size() || free_index != plan_free_index_) return false;
+  for (size_t k = 0; k < terms.size(); ++k)
+    if (terms[k].term != plan_terms_[k]) return false;
+  return true;
 }
 
 void TangentAssembler::build_scatter_plan(const std::vector<Contribution>& terms,
@@ -241,9 +246,7 @@ bool TangentAssembler::begin_scatter(const std::vector<Contribution>& terms,
         return c.term->has_fixed_hessian_pattern();
       }))
     return false;
-  bool same_plan = terms.size() == plan_terms_.size() && free_index == plan_free_index_;
-  for (size_t k = 0; same_plan && k < terms.size(); ++k)
-    same_plan = terms[k].term == plan_terms_[k];
+  const bool same_plan = plan_matches(terms, free_index);
   if (!same_plan) build_scatter_plan(terms, free_index);
   take_pattern(plan_pattern_, matrix);
   scatter_values_ = matrix->valuePtr();

@@ -79,6 +79,9 @@ class TangentAssembler {
   void rebuild(const std::vector<int>& free_index, int free_count, const SparseMatrix* plan,
                SparseMatrix* pattern);
   bool same_keys() const;
+  // Whether the plan is of these terms, in this order, over these free DOFs.
+  bool plan_matches(const std::vector<Contribution>& terms,
+                    const std::vector<int>& free_index) const;
   void build_scatter_plan(const std::vector<Contribution>& terms,
                           const std::vector<int>& free_index);
   Triplets triplets_;

@@ -27,15 +27,24 @@ VectorXd perturbed_free_state(const Model& model, unsigned seed) {
   return y;
 }
 
-void expect_identical(const SparseMatrix& a, const SparseMatrix& b) {
+/// Same pattern, and values equal to within relative_tolerance x the largest |b| (0: bit
+/// for bit).
+void expect_same_matrix(const SparseMatrix& a, const SparseMatrix& b,
+                        double relative_tolerance = 0.0) {
   ASSERT_EQ(a.rows(), b.rows());
   ASSERT_EQ(a.nonZeros(), b.nonZeros());
   ASSERT_TRUE(a.isCompressed() && b.isCompressed());
   for (Eigen::Index j = 0; j <= a.outerSize(); ++j)
     ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]);
+  const double tolerance =
+      relative_tolerance *
+      Eigen::Map<const VectorXd>(b.valuePtr(), b.nonZeros()).cwiseAbs().maxCoeff();
   for (Eigen::Index k = 0; k < a.nonZeros(); ++k) {
     ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
-    ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << "entry " << k;
+    if (tolerance == 0.0)
+      ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << "entry " << k;
+    else
+      ASSERT_NEAR(a.valuePtr()[k], b.valuePtr()[k], tolerance) << "entry " << k;
   }
 }
 
@@ -67,11 +76,11 @@ TEST_P(TangentAssemblerTest, FastPathGivesTheTripletPathsTangent) {
     EXPECT_EQ(assembler.reused(), seed != 1u);
     EXPECT_EQ(value, expected_value);
     EXPECT_EQ((residual - expected_residual).norm(), 0.0);
-    expect_identical(tangent, expected);
+    expect_same_matrix(tangent, expected);
     // Again into the same matrix (its storage is reused).
     problem.evaluate(y, nullptr, &tangent);
     EXPECT_TRUE(assembler.reused());
-    expect_identical(tangent, expected);
+    expect_same_matrix(tangent, expected);
   }
 }
 
@@ -92,10 +101,10 @@ TEST_P(TangentAssemblerTest, ChangedTermsGetANewPlan) {
   without_pressure.evaluate(y, nullptr, &tangent);
   EXPECT_FALSE(assembler.reused());
   ModelProblem(model, 1.0).evaluate(y, nullptr, &expected);
-  expect_identical(tangent, expected);
+  expect_same_matrix(tangent, expected);
   without_pressure.evaluate(y, nullptr, &tangent);
   EXPECT_TRUE(assembler.reused());
-  expect_identical(tangent, expected);
+  expect_same_matrix(tangent, expected);
 }
 
 /// A term whose Hessian pattern changes with its node pairs, as a contact term's does:
@@ -126,11 +135,24 @@ class PairCouplingTerm : public EnergyTerm {
   }
 };
 
+/// Full-index triplets restricted to the free DOFs and summed by Eigen's setFromTriplets.
+SparseMatrix free_matrix(const Model& model, const Triplets& all) {
+  const std::vector<int>& index = model.free_index();
+  Triplets free;
+  for (const Triplet& t : all)
+    if (index[t.row()] >= 0 && index[t.col()] >= 0)
+      free.emplace_back(index[t.row()], index[t.col()], t.value());
+  const auto n = static_cast<Eigen::Index>(model.free_dofs().size());
+  SparseMatrix matrix(n, n);
+  matrix.setFromTriplets(free.begin(), free.end());
+  return matrix;
+}
+
 /// The tangent over the free DOFs from every contributing term's triplets, summed by Eigen.
 SparseMatrix triplet_tangent(const Model& model, double time, const EnergyTerm& extra,
                              const VectorXd& y) {
   const VectorXd x = model.full_state(y, time);
-  Triplets all, free;
+  Triplets all;
   for (const auto& entry : model.terms()) {
     const double weight = model.term_weight(entry, time);
     if (!entry.active || weight == 0.0) continue;
@@ -139,28 +161,7 @@ SparseMatrix triplet_tangent(const Model& model, double time, const EnergyTerm& 
     for (const Triplet& t : own) all.emplace_back(t.row(), t.col(), weight * t.value());
   }
   extra.evaluate(x, nullptr, &all);
-  const std::vector<int>& index = model.free_index();
-  for (const Triplet& t : all)
-    if (index[t.row()] >= 0 && index[t.col()] >= 0)
-      free.emplace_back(index[t.row()], index[t.col()], t.value());
-  const auto n = static_cast<Eigen::Index>(y.size());
-  SparseMatrix matrix(n, n);
-  matrix.setFromTriplets(free.begin(), free.end());
-  return matrix;
-}
-
-/// Same pattern; values equal up to the order of addition.
-void expect_same_tangent(const SparseMatrix& a, const SparseMatrix& b) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.nonZeros(), b.nonZeros());
-  ASSERT_TRUE(a.isCompressed() && b.isCompressed());
-  for (Eigen::Index j = 0; j <= a.outerSize(); ++j)
-    ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]);
-  const double scale = Eigen::Map<const VectorXd>(b.valuePtr(), b.nonZeros()).cwiseAbs().maxCoeff();
-  for (Eigen::Index k = 0; k < a.nonZeros(); ++k) {
-    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
-    ASSERT_NEAR(a.valuePtr()[k], b.valuePtr()[k], 1e-13 * scale) << "entry " << k;
-  }
+  return free_matrix(model, all);
 }
 
 TEST_P(TangentAssemblerTest, MixedPathGivesTheTripletTangentAsThePairsChange) {
@@ -188,7 +189,7 @@ TEST_P(TangentAssemblerTest, MixedPathGivesTheTripletTangentAsThePairsChange) {
     EXPECT_EQ(assembler.reused(), call.reused);
     const SparseMatrix expected = triplet_tangent(model, 0.7, coupling, y);
     EXPECT_GT(expected.nonZeros(), 0);
-    expect_same_tangent(tangent, expected);
+    expect_same_matrix(tangent, expected, 1e-13);
   }
   // The plain triplet path after the mixed one builds its own pattern.
   SparseMatrix tangent;
@@ -196,16 +197,9 @@ TEST_P(TangentAssemblerTest, MixedPathGivesTheTripletTangentAsThePairsChange) {
   coupling.evaluate(model.full_state(y, 0.7), nullptr, &assembler.triplets());
   assembler.assemble(model.free_index(), static_cast<int>(y.size()), &tangent);
   EXPECT_FALSE(assembler.reused());
-  PairCouplingTerm alone;
-  alone.pairs = first;
-  Triplets own, free;
-  alone.evaluate(model.full_state(y, 0.7), nullptr, &own);
-  for (const Triplet& t : own)
-    if (model.free_index()[t.row()] >= 0 && model.free_index()[t.col()] >= 0)
-      free.emplace_back(model.free_index()[t.row()], model.free_index()[t.col()], t.value());
-  SparseMatrix expected(y.size(), y.size());
-  expected.setFromTriplets(free.begin(), free.end());
-  expect_same_tangent(tangent, expected);
+  Triplets own;
+  coupling.evaluate(model.full_state(y, 0.7), nullptr, &own);
+  expect_same_matrix(tangent, free_matrix(model, own), 1e-13);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, TangentAssemblerTest, ::testing::Values(1, 2),
