@@ -255,9 +255,16 @@ void ContactTerm::rebuild_candidates(const std::vector<Vec3>& y) {
   }
 }
 
+std::optional<SpatialHash> ContactTerm::hash_unless_listed(const std::vector<Vec3>& y,
+                                                           double cell) const {
+  if (candidates_.covers(y)) return std::nullopt;
+  return std::optional<SpatialHash>(std::in_place, y, cell);
+}
+
 template <class Visit>
-void ContactTerm::for_each_partner_within(const std::vector<Vec3>& y, const SpatialHash* hash,
-                                          int i, double radius, Visit&& visit) const {
+void ContactTerm::for_each_partner_within(const std::vector<Vec3>& y,
+                                          const std::optional<SpatialHash>& hash, int i,
+                                          double radius, Visit&& visit) const {
   if (hash) {
     hash->for_each_within(y[i], radius, [&](int j, double squared) {
       if (passes_exclusions(i, j)) visit(j, squared);
@@ -291,12 +298,10 @@ bool ContactTerm::update_iterate(const VectorXd& x) {
   const std::vector<Vec3> normals = gauss_point_normals(x);
   const double r_out = potential_.parameters().r_out;
   if (!candidates_.covers(y)) rebuild_candidates(y);
-  std::optional<SpatialHash> hash;  // only with the list off
-  if (!candidates_.covers(y)) hash.emplace(y, r_out);
-  const SpatialHash* fallback = hash ? &*hash : nullptr;
+  const std::optional<SpatialHash> hash = hash_unless_listed(y, r_out);  // list off
   const int n = static_cast<int>(y.size());
   for (int i = 0; i < n; ++i)
-    for_each_partner_within(y, fallback, i, r_out, [&](int j, double) {
+    for_each_partner_within(y, hash, i, r_out, [&](int j, double) {
       if (j <= i || passes_filter(i, j)) return;
       if (!faces(y[i] - y[j], normals[i], normals[j])) return;
       admitted_partners_[i].push_back(j);
@@ -365,9 +370,7 @@ double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
   for (const Vec3& p : y)
     if (!p.allFinite()) return kInfinity;
   const double r_out = potential_.parameters().r_out;
-  std::optional<SpatialHash> hash;  // only where the candidate list does not cover y
-  if (!candidates_.covers(y)) hash.emplace(y, r_out);
-  const SpatialHash* fallback = hash ? &*hash : nullptr;
+  const std::optional<SpatialHash> hash = hash_unless_listed(y, r_out);
   const int element_count = static_cast<int>(elements_.size());
   std::vector<ElementResult> results(element_count);
   std::vector<Triplets> thread_triplets(hess ? omp_get_max_threads() : 0);
@@ -391,7 +394,7 @@ double ContactTerm::evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) 
       for (int i = a.first_point; i < a.first_point + a.point_count; ++i) {
         const std::array<double, 4>& n_i = shapes_[i].value;
         Mat3 point_hessian = Mat3::Zero();
-        for_each_partner_within(y, fallback, i, r_out, [&](int j, double) {
+        for_each_partner_within(y, hash, i, r_out, [&](int j, double) {
           if (!passes_filter(i, j)) return;
           const int eb = point_element_[j];
           const PairEnergy pair = contact_pair_energy(y[i] - y[j], potential_);

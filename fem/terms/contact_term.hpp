@@ -56,16 +56,16 @@
 // const methods.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fem/core/energy_term.hpp"
 #include "fem/core/mesh.hpp"
 #include "fem/terms/contact_potential.hpp"
+#include "fem/terms/spatial_hash.hpp"
 
 namespace valveplan::fem {
-
-class SpatialHash;
 
 /// One contact Gauss point (reference data).
 struct ContactGaussPoint {
@@ -233,12 +233,15 @@ class ContactTerm final : public EnergyTerm {
     bool covers(const std::vector<Vec3>& y) const;
   };
   void rebuild_candidates(const std::vector<Vec3>& y);
+  /// The hash of y with cell `cell` for the searches the candidate list does not cover;
+  /// none when it covers y.
+  std::optional<SpatialHash> hash_unless_listed(const std::vector<Vec3>& y, double cell) const;
   /// Calls visit(j, |y_i - y_j|^2) for every partner j of point i that passes the exclusions
-  /// with |y_i - y_j| < radius <= R_out: from the candidate list when `hash` is null (the list
-  /// then covers y), else from the hash (of y, cell >= radius).
+  /// with |y_i - y_j| < radius <= R_out: from the hash (of y, cell >= radius) when there is
+  /// one, else from the candidate list (which then covers y).
   template <class Visit>
-  void for_each_partner_within(const std::vector<Vec3>& y, const SpatialHash* hash, int i,
-                               double radius, Visit&& visit) const;
+  void for_each_partner_within(const std::vector<Vec3>& y, const std::optional<SpatialHash>& hash,
+                               int i, double radius, Visit&& visit) const;
   double candidate_skin_ = 0.0;  ///< [mm], set in the constructor
   CandidateList candidates_;
 };
