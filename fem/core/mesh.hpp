@@ -34,4 +34,8 @@ struct Mesh {
   std::vector<ShellElement> shells_of(const std::string& set_name) const;
 };
 
+/// Median reference edge length of the shells [mm] (each shell's edges, an edge shared by
+/// two shells counted twice); 0 without shells.
+double median_shell_edge(const Mesh& mesh);
+
 }  // namespace valveplan::fem

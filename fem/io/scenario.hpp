@@ -20,6 +20,11 @@ namespace valveplan::fem {
 /// systolic pressure) and increments of a quarter of the ramp.
 inline constexpr double valve_mass_damping = 1e-3;
 inline constexpr double valve_initial_increment = 0.25;
+/// Default trust radius of a valve's pseudo-transient steps, in median shell edges: about
+/// half an element, within which a step's linearization of the leaflets' rotations holds.
+/// 0.5 mm on the default 1 mm mesh (median edge 0.84 mm); measured on the prolapse closure
+/// at 0.3, 0.5, 0.75 and 1.0 mm (README, "Closure benchmark").
+inline constexpr double valve_trust_radius_edges = 0.6;
 
 /// Pressure conversion [kPa per mmHg] (101.325 kPa / 760 mmHg).
 inline constexpr double kpa_per_mmhg = 0.13332236842105263;
@@ -95,6 +100,9 @@ struct SolverSpec {
   int max_iterations = 30;           ///< Newton iterations per increment
   double mass_damping = 0.0;         ///< rho/dt^2 scale of the pseudo-inertia [N/mm^3]; 0 = off
   int max_damped_steps = 300;        ///< pseudo-transient steps per increment before a cut-back
+  /// Trust radius of a pseudo-transient step [mm] (SteppingOptions::step_trust_radius);
+  /// unset: 0 (none), or for valves valve_trust_radius_edges x the median shell edge.
+  std::optional<double> step_trust_radius;
 };
 
 /// Springs tying each node of a set to its reference position (zero rest length), e.g. a

@@ -225,6 +225,8 @@ SolverSpec read_solver(const TomlTableReader& table, SolverSpec solver) {
                                            " is out of range: must be in [1, 10000]");
     solver.max_damped_steps = static_cast<int>(*rounds);
   }
+  if (table.has("step_trust_radius"))
+    solver.step_trust_radius = table.real_in("step_trust_radius", 0.0, non_negative, ">= 0 [mm]");
   return solver;
 }
 
@@ -498,11 +500,11 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   }
 
   if (const toml::table* table = root.table("solver"))
-    scenario.solver = read_solver(
-        TomlTableReader(*table, "solver", file_name,
-                        {"residual_tolerance", "max_iterations", "mass_damping",
-                         "max_damped_steps"}),
-        scenario.solver);
+    scenario.solver =
+        read_solver(TomlTableReader(*table, "solver", file_name,
+                                    {"residual_tolerance", "max_iterations", "mass_damping",
+                                     "max_damped_steps", "step_trust_radius"}),
+                    scenario.solver);
 
   if (const toml::table* table = root.table("metrics"))
     scenario.metrics = read_metrics(

@@ -34,6 +34,18 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 // A step that is inadmissible or multiplies the residual by more than 4 is retried from
 // the same iterate with 4x the damping. Every accepted state is judged on the static
 // residual alone.
+// Trust radius: where only the damping resists (a free edge in compression between its
+// chords), a direction can move a node by tens of mm at a factor of ~10. Taken whole,
+// such a step stretches an element by orders of magnitude (residual x 1e20: rejected,
+// its factorization wasted); cut by the contact step limits, it shrinks to a few percent
+// after a search whose cost grows with the move. So a direction whose largest free-DOF
+// move exceeds the radius Delta is scaled by kappa = Delta / max|d_i| before the step
+// limits, as in a displacement-based trust region (Conn, Gould & Toint 2000,
+// "Trust-Region Methods", SIAM, ch. 6-7), and the damping, which acts as the
+// Levenberg-Marquardt parameter of that region, grows by at least 1 / sqrt(kappa), so the
+// next direction is shorter where the model is soft. The exponent 1/2 is measured on
+// the prolapse closure at a 0.5 mm radius: 192-218 steps in 4 runs at 1/2 (243-305
+// without the radius), 218 in one run at 0, 551 with a cut-back in one run at 1.
 NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOptions& options,
                                     SolverWorkspace* workspace, VectorXd* y, int* iterations,
                                     int* rounds) {
@@ -97,6 +109,10 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     bool accepted = false;
     if (factor_report.ok && solve.ok && direction.allFinite()) {
       if (factor_report.shift > 0.0) ++report.shifted_iterations;
+      const double largest = direction.lpNorm<Eigen::Infinity>();
+      const double trust = options.step_trust_radius;
+      const double kappa = trust > 0.0 && largest > trust ? trust / largest : 1.0;
+      if (kappa < 1.0) direction *= kappa;
       const double limit = damped.max_step(trial, trial + direction);
       const double alpha = limit < 1.0 ? options.newton.step_safety * limit : 1.0;
       const VectorXd candidate = trial + alpha * direction;
@@ -108,7 +124,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
       if (admissible && (trial_norm <= max_growth * norm || new_pairs)) {
         const double ratio = trial_norm / norm;
-        const double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
+        double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
+        if (kappa < 1.0) change = std::max(change, 1.0 / std::sqrt(kappa));
         const double next = std::clamp(factor * change, min_factor, max_factor);
         add_damping(&trial_tangent, next - factor);
         factor = next;
@@ -116,7 +133,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
         trial = candidate;
         residual.swap(trial_residual);
         norm = trial_norm;
-        report.step_lengths.push_back(alpha);
+        report.step_lengths.push_back(kappa * alpha);  // of the whole direction
         report.residual_history.push_back(norm);
         accepted = true;
       } else {

@@ -42,6 +42,9 @@ struct SteppingOptions {
   VectorXd dof_masses;                ///< lumped mass per full DOF for pseudo-inertia; empty = off
   double inertia_time_step = 1.0;     ///< dt of the pseudo-inertia [s]
   int max_damped_steps = 300;         ///< pseudo-transient steps per increment before a cut-back
+  /// Trust radius [mm] of a pseudo-transient step: a step that would move a free DOF
+  /// farther is shortened to it, and the damping grows (see protocol.cpp); 0 = none.
+  double step_trust_radius = 0.0;
   int easy_iterations = 5;            ///< increments converging within this grow
   double growth = 1.5;
   double cutback = 0.5;

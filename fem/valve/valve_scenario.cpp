@@ -81,6 +81,8 @@ Scenario complete_valve_scenario(Scenario scenario, const ValveModel& valve) {
     scenario.pressure = pressure;
   }
   if (!mesh.springs.empty()) scenario.springs = chord_springs(scenario.springs, valve);
+  if (!scenario.solver.step_trust_radius)
+    scenario.solver.step_trust_radius = valve_trust_radius_edges * median_shell_edge(mesh);
   std::array<double, 3>& atrial = scenario.metrics.atrial_direction;
   if (atrial[0] == 0.0 && atrial[1] == 0.0 && atrial[2] == 0.0) {
     const Vec3 z = valve.landmarks.frame.z_axis();

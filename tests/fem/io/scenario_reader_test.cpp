@@ -81,6 +81,7 @@ contact = false
 residual_tolerance = 1e-9
 max_iterations = 40
 mass_damping = 0.01
+step_trust_radius = 0.3
 
 [output]
 node_sets = ["annulus", "free_edge"]
@@ -155,6 +156,7 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
   EXPECT_DOUBLE_EQ(s.solver.residual_tolerance, 1e-9);
   EXPECT_EQ(s.solver.max_iterations, 40);
   EXPECT_DOUBLE_EQ(s.solver.mass_damping, 0.01);
+  EXPECT_EQ(s.solver.step_trust_radius, std::optional<double>(0.3));
   EXPECT_EQ(s.report_node_sets, (std::vector<std::string>{"annulus", "free_edge"}));
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fem/core/shape_meshes.hpp"
+#include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
 #include "tests/support/verification_cases.hpp"
 
@@ -139,6 +140,66 @@ TEST(Protocol, PseudoTransientStepsReachTheEquilibriumInOneIncrement) {
   ASSERT_TRUE(b.converged) << b.message;
   EXPECT_EQ(b.steps.front().increments, 1);
   EXPECT_LT((a.positions.back() - b.positions.back()).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+// A term with no energy that records the largest DOF move of the steps it is asked to
+// limit (ModelProblem::max_step asks every term about every proposed step).
+class StepSpy final : public EnergyTerm {
+ public:
+  explicit StepSpy(double* largest) : largest_(largest) {}
+  std::string_view name() const override { return "step_spy"; }
+  double evaluate(const VectorXd&, VectorXd*, Triplets*) const override { return 0.0; }
+  double max_step(const VectorXd& x0, const VectorXd& x1) const override {
+    *largest_ = std::max(*largest_, (x1 - x0).lpNorm<Eigen::Infinity>());
+    return 1.0;
+  }
+
+ private:
+  double* largest_;
+};
+
+struct TrustRun {
+  bool converged = false;
+  int iterations = 0;
+  double largest_move = 0.0;  ///< over every proposed pseudo-transient step [mm]
+  VectorXd y;
+};
+
+// The one-increment damped inflation of the disc with trust radius `radius`.
+TrustRun inflate_in_one_increment(double radius) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  Scenario scenario = test::inflation_scenario();
+  scenario.steps.front().initial_increment = 1.0;
+  scenario.steps.front().max_increment = 1.0;
+  scenario.steps.front().min_increment = 1.0;  // no cut-back
+  scenario.solver.mass_damping = 1e-3;
+  scenario.solver.step_trust_radius = radius;
+  ModelBuild build = build_model(scenario, mesh);
+  TrustRun run;
+  build.model->add_term(std::make_shared<StepSpy>(&run.largest_move), 1.0, -1, "spy");
+  SolverWorkspace workspace;
+  double time = 0.0;
+  run.y = build.model->free_part(build.model->reference());
+  const StepOutcome outcome =
+      run_step(*build.model, build.steps.front(), build.stepping, &workspace, &time, &run.y);
+  run.converged = outcome.converged;
+  run.iterations = outcome.newton_iterations;
+  return run;
+}
+
+// The trust radius bounds every proposed step's largest DOF move, and leaves the
+// equilibrium where it was. Without it the same increment proposes a step four times as
+// long, so the bound is not met by accident. (Here both take 10 steps: the disc is stiff
+// everywhere; the valves' soft free edges are where the radius pays, README "Closure
+// benchmark".)
+TEST(Protocol, TrustRadiusBoundsEveryPseudoTransientStep) {
+  const TrustRun free = inflate_in_one_increment(0.0);
+  const double radius = 0.25 * free.largest_move;
+  const TrustRun bounded = inflate_in_one_increment(radius);
+  ASSERT_TRUE(free.converged && bounded.converged);
+  EXPECT_GT(free.largest_move, 1.0);  // mm: the dome rises by millimetres in one step
+  EXPECT_LE(bounded.largest_move, radius * (1.0 + 1e-12));
+  EXPECT_LT((free.y - bounded.y).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
 }  // namespace

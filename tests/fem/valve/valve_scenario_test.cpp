@@ -39,6 +39,10 @@ TEST(ValveScenario, TheValveLineAloneGivesTheDefaultClosure) {
   EXPECT_EQ(s.pressure->surface, "leaflets");
   EXPECT_FALSE(s.pressure->reverse);  // pushes toward the atrium: closes
   EXPECT_TRUE(s.contact.enabled);
+  // Pseudo-transient steps within 0.6 median element edges (0.5 mm at the default mesh).
+  EXPECT_DOUBLE_EQ(s.solver.mass_damping, 1e-3);
+  ASSERT_TRUE(s.solver.step_trust_radius.has_value());
+  EXPECT_DOUBLE_EQ(*s.solver.step_trust_radius, 0.6 * median_shell_edge(valve.mesh));
 
   // One tension-only entry per chord group, covering every chord once.
   std::set<int> covered;
