@@ -37,14 +37,14 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 // Trust radius: where only the damping resists (a free edge in compression between its
 // chords), a direction can move a node by tens of mm at a factor of ~10. Taken whole,
 // such a step stretches an element by orders of magnitude (residual x 1e20: rejected,
-// its factorization wasted); cut by the contact step limits, it shrinks to a few percent
+// its factorization wasted); cut by the step limits (barrier, contact), it shrinks to 1-20 %
 // after a search whose cost grows with the move. So a direction whose largest free-DOF
 // move exceeds the radius Delta is scaled by kappa = Delta / max|d_i| before the step
 // limits, as in a displacement-based trust region (Conn, Gould & Toint 2000,
 // "Trust-Region Methods", SIAM, ch. 6-7), and the damping, which acts as the
 // Levenberg-Marquardt parameter of that region, grows by at least 1 / sqrt(kappa), so the
 // next direction is shorter where the model is soft. The exponent 1/2 is measured on
-// the prolapse closure at a 0.5 mm radius: 192-218 steps in 4 runs at 1/2 (243-305
+// the prolapse closure at a 0.5 mm radius: 192-218 steps in 6 runs at 1/2 (243-305 in 3
 // without the radius), 218 in one run at 0, 551 with a cut-back in one run at 1.
 NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOptions& options,
                                     SolverWorkspace* workspace, VectorXd* y, int* iterations,
