@@ -5,7 +5,12 @@
 // the time of each clinical metric. Never fails on time.
 //   valveplan-bench-closure [--valve builtin:prolapse] [--mesh-size 1.0] [--damping C]
 //                           [--increment DT] [--rounds N] [--log on] [--log-every N] [--out DIR]
-//                           [--set "generator_key = value"]...
+//                           [--samples N] [--set "generator_key = value"]...
+// --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
+// by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
+// static equilibrium), so the spread of the closed state and of the step count over the
+// samples is the run-to-run scatter a change must beat (README, "How much the closed state
+// depends on the path").
 #include <omp.h>
 
 #include <algorithm>
@@ -15,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "app/timing_report.hpp"
 #include "fem/io/result_writer.hpp"
@@ -35,13 +41,57 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// One closure's outcome, for --samples.
+struct Sample {
+  double damping = 0.0;
+  bool converged = false;
+  double wall = 0.0;
+  int newton = 0;
+  int cutbacks = 0;
+  double roa = 0.0, ca = 0.0, s1 = 0.0;
+};
+
+Sample sample_of(const SimulationResult& result, double damping) {
+  Sample s;
+  s.damping = damping;
+  s.converged = result.converged;
+  s.wall = result.wall_seconds;
+  s.newton = result.newton_iterations;
+  for (const StepReport& step : result.steps) s.cutbacks += step.failed_increments;
+  if (!result.metrics.empty()) {
+    const ClinicalMetrics& m = result.metrics.back();
+    s.roa = m.roa.area_cm2;
+    s.ca = m.contact.area_cm2;
+    s.s1 = m.s1_p95_kpa;
+  }
+  return s;
+}
+
+void print_sample(const Sample& s) {
+  std::printf("    damping %.6g: %s, %d Newton (%d cut back), %.1f s, ROA %.4f, CA %.4f, S1 %.1f\n",
+              s.damping, s.converged ? "converged" : "FAILED", s.newton, s.cutbacks, s.wall, s.roa,
+              s.ca, s.s1);
+}
+
+// "name: min / median / max" of `values`, each printed with `format`.
+void print_spread(const char* name, std::vector<double> values, const char* format) {
+  std::sort(values.begin(), values.end());
+  std::printf("    %s: ", name);
+  std::printf(format, values.front());
+  std::printf(" / ");
+  std::printf(format, values[values.size() / 2]);
+  std::printf(" / ");
+  std::printf(format, values.back());
+  std::printf(" (min / median / max)\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
   std::string valve_name = "builtin:prolapse";
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
-  int rounds = -1, log_every = 50;
+  int rounds = -1, log_every = 50, samples = 1;
   bool log = false;
   std::string out, settings;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -54,6 +104,7 @@ int main(int argc, char** argv) {
     if (key == "--log") log = value == "on";
     if (key == "--log-every") log_every = std::max(1, std::stoi(value));
     if (key == "--out") out = value;
+    if (key == "--samples") samples = std::max(1, std::stoi(value));
     if (key == "--set") settings += value + "\n";
   }
   // The scenario a user would write, read by the same reader.
@@ -178,6 +229,28 @@ int main(int argc, char** argv) {
             valve.landmarks.frame.to_local(result.positions.back().segment<3>(3 * n));
       write_vtk(local, std::filesystem::path(out) / "closed_valve_frame.vtk");
     }
+  }
+  if (samples > 1) {
+    std::printf("  samples (pseudo-inertia scale moved; the closed state should not move):\n");
+    std::vector<Sample> all{sample_of(result, scenario.solver.mass_damping)};
+    print_sample(all.front());
+    for (int k = 1; k < samples; ++k) {
+      const double change = 0.01 * ((k + 1) / 2) * (k % 2 == 1 ? -1.0 : 1.0);
+      Scenario varied = scenario;
+      varied.solver.mass_damping = scenario.solver.mass_damping * (1.0 + change);
+      all.push_back(sample_of(simulate(varied, valve.mesh), varied.solver.mass_damping));
+      print_sample(all.back());
+    }
+    auto column = [&](auto field) {
+      std::vector<double> values;
+      for (const Sample& s : all) values.push_back(field(s));
+      return values;
+    };
+    print_spread("Newton", column([](const Sample& s) { return double(s.newton); }), "%.0f");
+    print_spread("wall s", column([](const Sample& s) { return s.wall; }), "%.1f");
+    print_spread("ROA cm^2", column([](const Sample& s) { return s.roa; }), "%.4f");
+    print_spread("CA cm^2", column([](const Sample& s) { return s.ca; }), "%.4f");
+    print_spread("S1 p95 kPa", column([](const Sample& s) { return s.s1; }), "%.1f");
   }
   return converged ? 0 : 1;
 }
