@@ -47,6 +47,7 @@ struct Sample {
   bool converged = false;
   double wall = 0.0;
   int newton = 0;
+  int increments = 0;  ///< accepted
   int cutbacks = 0;
   double roa = 0.0, ca = 0.0, s1 = 0.0;
 };
@@ -57,7 +58,10 @@ Sample sample_of(const SimulationResult& result, double damping) {
   s.converged = result.converged;
   s.wall = result.wall_seconds;
   s.newton = result.newton_iterations;
-  for (const StepReport& step : result.steps) s.cutbacks += step.failed_increments;
+  for (const StepReport& step : result.steps) {
+    s.increments += step.increments;
+    s.cutbacks += step.failed_increments;
+  }
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     s.roa = m.roa.area_cm2;
@@ -147,11 +151,7 @@ int main(int argc, char** argv) {
   if (rounds > 0) scenario.solver.max_damped_steps = rounds;
   const SimulationResult result = simulate(scenario, valve.mesh, hooks);
   const double wall = seconds_since(start);
-  int increments = 0, failed = 0;
-  for (const StepReport& step : result.steps) {
-    increments += step.increments;
-    failed += step.failed_increments;
-  }
+  const Sample first = sample_of(result, scenario.solver.mass_damping);
   const bool converged = result.converged;
   if (!converged) std::printf("  %s\n", result.message.c_str());
   std::printf(
@@ -160,8 +160,8 @@ int main(int argc, char** argv) {
       static_cast<int>(valve.mesh.shells.size()), static_cast<int>(valve.mesh.springs.size()),
       omp_get_max_threads());
   std::printf("  %s  wall %.2f s (simulation %.2f s)  increments %d (+%d cut back)  Newton %d\n",
-              converged ? "converged" : "FAILED", wall, result.wall_seconds, increments, failed,
-              result.newton_iterations);
+              converged ? "converged" : "FAILED", wall, result.wall_seconds, first.increments,
+              first.cutbacks, result.newton_iterations);
   print_time_shares(timings, result.wall_seconds, "  ");
   print_linear_algebra(timings, "  ");
   if (!result.metrics.empty()) {
@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
   }
   if (samples > 1) {
     std::printf("  samples (pseudo-inertia scale moved; the closed state should not move):\n");
-    std::vector<Sample> all{sample_of(result, scenario.solver.mass_damping)};
+    std::vector<Sample> all{first};
     print_sample(all.front());
     for (int k = 1; k < samples; ++k) {
       const double change = 0.01 * ((k + 1) / 2) * (k % 2 == 1 ? -1.0 : 1.0);
