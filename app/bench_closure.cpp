@@ -213,6 +213,31 @@ int main(int argc, char** argv) {
                     contact_area_map(valve.mesh, *build.contact, x, options).area_cm2);
       }
       std::printf("\n");
+      // Where the contact area is: per region (shell set) and by the contacting pairs'
+      // reference distance (a pair that starts close, e.g. across a commissure's fold, is
+      // excluded below the mesh size, so that share moves with the mesh).
+      const ContactAreaResult map = contact_area_map(valve.mesh, *build.contact, x);
+      std::vector<double> element_area(valve.mesh.shells.size(), 0.0);
+      for (const ContactPointTraction& t : build.contact->contact_tractions(x))
+        element_area[t.element] += t.area;
+      std::map<std::string, double> region_area;
+      for (std::size_t e = 0; e < valve.mesh.shells.size(); ++e)
+        if (map.element_contact_fraction[e] > 0.0)
+          region_area[sets_of(static_cast<int>(e))] +=
+              map.element_contact_fraction[e] * element_area[e];
+      std::printf("    CA by region [mm^2]:");
+      for (const auto& [names, area] : region_area) std::printf(" %s %.2f |", names.c_str(), area);
+      std::printf("\n");
+      const std::vector<ContactGaussPoint>& points = build.contact->gauss_points();
+      std::map<int, int> by_distance;
+      for (const ContactPair& pair : build.contact->active_pairs(x)) {
+        const double d =
+            (points[pair.first].reference_position - points[pair.second].reference_position).norm();
+        ++by_distance[d < 1.0 ? 0 : d < 1.5 ? 1 : d < 2.0 ? 2 : d < 3.0 ? 3 : d < 5.0 ? 4 : 5];
+      }
+      std::printf("    active pairs by reference distance (<1, 1-1.5, 1.5-2, 2-3, 3-5, >5 mm):");
+      for (const auto& [bin, count] : by_distance) std::printf(" [%d] %d", bin, count);
+      std::printf("\n");
     }
   }
   if (!out.empty()) {

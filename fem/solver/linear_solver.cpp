@@ -17,27 +17,38 @@
 namespace valveplan::fem {
 namespace {
 
+// The factorization and the solves run on one thread, whatever OMP_NUM_THREADS says.
 // CHOLMOD 3 (SuiteSparse 5) clears and fills supernodes in OpenMP loops with a fixed team of
-// 4 threads (CHOLMOD_OMP_NUM_THREADS), whatever OMP_NUM_THREADS says; on a 2-core machine
-// that is one team start-up per large supernode and busy-waiting threads competing with the
-// factorization itself. When one thread is wanted (the program's default), this scope sets
-// max-active-levels to 0 for the factorization, so every team has one thread, decided
-// without a system call (~14,000 regions per factorization at 60k DOFs). It is a
-// data-environment ICV (OpenMP 5): the calling thread only, restored on exit. With more
-// threads nothing changes: dynamic adjustment is no way to cap CHOLMOD's teams, because
-// OpenBLAS's threaded kernels, sized by nthreads-var, then spin waiting for team members
-// that libgomp did not start.
+// 4 threads (CHOLMOD_OMP_NUM_THREADS), and OpenBLAS (the OpenMP build Debian links)
+// threads its kernels by nthreads-var; on a 2-core machine that is oversubscribed teams,
+// one start-up per large supernode, and threads busy-waiting for team members libgomp did
+// not start. This scope sets max-active-levels to 0 (every CHOLMOD team has one thread,
+// decided without a system call: ~14,000 regions per factorization at 60k DOFs) and
+// nthreads-var to 1 (OpenBLAS runs serial) for the factorization or solve; both are
+// data-environment ICVs (OpenMP 5), so only the calling thread's are changed, and both are
+// restored on exit: the energy terms' loops keep their threads. Measured (prolapse closure,
+// default mesh, 6,300 DOFs, 2.5-3e8 flops per factorization, `valveplan-bench-closure`,
+// 2-core machine, quiet): before this scope served every thread count, OMP_NUM_THREADS=2
+// took 193 s (factorization 174 s) against 31.5 s with 1; with it, 30.1 s (210 Newton)
+// against 32.0 s (218); and letting OpenBLAS use 2 threads (team size capped by
+// OMP_THREAD_LIMIT=2) made each Cholesky attempt slower, 26.8 ms against 23.2 ms.
 class ThreadSettingScope {
  public:
-  ThreadSettingScope() : max_active_levels_(omp_get_max_active_levels()) {
-    if (omp_get_max_threads() == 1) omp_set_max_active_levels(0);
+  ThreadSettingScope()
+      : max_active_levels_(omp_get_max_active_levels()), threads_(omp_get_max_threads()) {
+    omp_set_max_active_levels(0);
+    omp_set_num_threads(1);
   }
-  ~ThreadSettingScope() { omp_set_max_active_levels(max_active_levels_); }
+  ~ThreadSettingScope() {
+    omp_set_num_threads(threads_);
+    omp_set_max_active_levels(max_active_levels_);
+  }
   ThreadSettingScope(const ThreadSettingScope&) = delete;
   ThreadSettingScope& operator=(const ThreadSettingScope&) = delete;
 
  private:
   int max_active_levels_;
+  int threads_;
 };
 
 struct Asymmetry {
@@ -384,6 +395,7 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
     std::chrono::steady_clock::time_point start;
     ~Account() { account(timings, &Timings::solve_seconds, start); }
   } accounting{s.timings, std::chrono::steady_clock::now()};
+  const ThreadSettingScope thread_setting;
   LinearSolveReport report;
   report.shift = s.shift;
   report.used_lu = s.using_lu;
@@ -426,6 +438,7 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
 
 VectorXd LinearSolver::solve_symmetric_part(const VectorXd& rhs) const {
   VP_CHECK(impl_->factored && !impl_->using_lu, "no Cholesky factorization available");
+  const ThreadSettingScope thread_setting;
   return impl_->cholesky.solve(rhs);
 }
 

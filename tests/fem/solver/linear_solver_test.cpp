@@ -3,6 +3,7 @@
 #include "fem/solver/linear_solver.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
@@ -223,6 +224,43 @@ TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
   const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
   EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
+}
+
+// The factorization and the solves run serial (CHOLMOD's teams and OpenBLAS on one thread)
+// and hand the caller's OpenMP settings back: the terms' loops after them keep their threads.
+TEST(LinearSolver, RunsSerialAndRestoresTheCallersThreadSettings) {
+  const int saved_threads = omp_get_max_threads();
+  const int saved_levels = omp_get_max_active_levels();
+  omp_set_num_threads(2);
+  omp_set_max_active_levels(2);
+  const int n = 300;
+  SparseMatrix a = laplacian(n, -0.5);  // indefinite: the shift search runs
+  Triplets skew;
+  for (int i = 0; i + 1 < n; i += 5) {
+    skew.emplace_back(i, i + 1, 0.2);
+    skew.emplace_back(i + 1, i, -0.2);
+  }
+  SparseMatrix s(n, n);
+  s.setFromTriplets(skew.begin(), skew.end());
+  a = a + s;
+  const VectorXd b = random_vector(n, 5);
+  LinearSolver solver;
+  const LinearSolveReport f = solver.factorize(a, false);
+  ASSERT_TRUE(f.ok);
+  EXPECT_GT(f.shift, 0.0);
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  EXPECT_EQ(omp_get_max_active_levels(), 2);
+  VectorXd x;
+  ASSERT_TRUE(solver.solve(b, &x).ok);
+  EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  EXPECT_EQ(omp_get_max_active_levels(), 2);
+  const VectorXd y = solver.solve_symmetric_part(b);
+  EXPECT_TRUE(y.allFinite());
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  EXPECT_EQ(omp_get_max_active_levels(), 2);
+  omp_set_num_threads(saved_threads);
+  omp_set_max_active_levels(saved_levels);
 }
 
 }  // namespace
