@@ -23,7 +23,7 @@ inline constexpr double valve_initial_increment = 0.25;
 /// Default trust radius of a valve's pseudo-transient steps, in median shell edges: about
 /// half an element, within which a step's linearization of the leaflets' rotations holds.
 /// 0.5 mm on the default 1 mm mesh (median edge 0.84 mm); measured on the prolapse closure
-/// at 0.3, 0.5, 0.75 and 1.0 mm (README, "Closure benchmark").
+/// at 0.3, 0.5, 0.75 and 1.0 mm (docs/closure_history.md, "Closure benchmark").
 inline constexpr double valve_trust_radius_edges = 0.6;
 
 /// Pressure conversion [kPa per mmHg] (101.325 kPa / 760 mmHg).

@@ -126,7 +126,7 @@ struct RoaResult {
   int spanned_nodes = 0;                 ///< patch nodes whose drop passed through a hole
   /// Candidate cells confirmed by the cone test (step 5): the seeds of the regions. A
   /// region grown from one or two seeds is marginal (its cones only just find a way
-  /// through; README, "The prolapse's orifice").
+  /// through; docs/closure_history.md, "The prolapse's orifice").
   int seed_cells = 0;
   double seconds = 0.0;                  ///< wall time of the call
   std::string message;  ///< warnings, e.g. an unconverged shrink-wrap (empty when none)

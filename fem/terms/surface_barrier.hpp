@@ -2,10 +2,10 @@
 // surface_barrier_term.hpp): its parameters and the scalar law. NOT part of the published
 // method: the Kamensky contact between Gauss points (fem/terms/contact_term.hpp) lets a
 // free edge or a fold pass through a leaflet where its pairs are excluded by the normal
-// test or fall between Gauss points (README, "Leaflets through each other"). This barrier
-// acts only where two mid-surfaces come closer than d^ = 0.1 mm, a quarter of the leaflet
-// thickness (0.396 mm, DESIGN.md §2) and half of R_in, so two leaflets in ordinary contact
-// (settled at ~0.3 mm by the contact potential) never feel it.
+// test or fall between Gauss points (docs/closure_history.md, "Leaflets through each
+// other"). This barrier acts only where two mid-surfaces come closer than d^ = 0.1 mm, a
+// quarter of the leaflet thickness (0.396 mm, DESIGN.md §2) and half of R_in, so two
+// leaflets in ordinary contact (settled at ~0.3 mm by the contact potential) never feel it.
 //
 // The law is the log barrier of Incremental Potential Contact (Li et al. 2020, SIGGRAPH,
 // eq. 6) on the unsigned distance d between two primitives:

@@ -4,7 +4,7 @@
 // the strip's own plane, so the Gauss-point contact's normal test drops them: without the
 // surface barrier the edge passes through the sheet (the crossing check reports it); with
 // it (the default) the closure converges and no shell crosses another. The failure mode of
-// the valves' free edges and folds (README, "Leaflets through each other").
+// the valves' free edges and folds (docs/closure_history.md, "Leaflets through each other").
 #include <gtest/gtest.h>
 
 #include <cstdio>

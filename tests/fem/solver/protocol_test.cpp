@@ -190,8 +190,8 @@ TrustRun inflate_in_one_increment(double radius) {
 // The trust radius bounds every proposed step's largest DOF move, and leaves the
 // equilibrium where it was. Without it the same increment proposes a step four times as
 // long, so the bound is not met by accident. (Here both take 10 steps: the disc is stiff
-// everywhere; the valves' soft free edges are where the radius pays, README "Closure
-// benchmark".)
+// everywhere; the valves' soft free edges are where the radius pays,
+// docs/closure_history.md, "Closure benchmark".)
 TEST(Protocol, TrustRadiusBoundsEveryPseudoTransientStep) {
   const TrustRun free = inflate_in_one_increment(0.0);
   const double radius = 0.25 * free.largest_move;

@@ -141,6 +141,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   // ROA's atrial side came from the valve frame and rays could end on the chamber walls),
   // area 0.38 cm^2 (0.376-0.396 for 9-33 rays per cone). The "ROA > 0.4 (severe)"
   // is NOT met; "leaks" (> 0.2, the dilated valve's bound) is asserted. See the README,
+  // "The prolapse's P2 elongation and the 0.4 cm² threshold", and docs/closure_history.md,
   // "The prolapse's orifice".
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_GE(m.roa.seed_cells, 20);
