@@ -109,8 +109,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     bool accepted = false;
     if (factor_report.ok && solve.ok && direction.allFinite()) {
       if (factor_report.shift > 0.0) ++report.shifted_iterations;
-      const double largest = direction.lpNorm<Eigen::Infinity>();
       const double trust = options.step_trust_radius;
+      const double largest = trust > 0.0 ? direction.lpNorm<Eigen::Infinity>() : 0.0;
       const double kappa = trust > 0.0 && largest > trust ? trust / largest : 1.0;
       if (kappa < 1.0) direction *= kappa;
       const double limit = damped.max_step(trial, trial + direction);
