@@ -32,7 +32,9 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
   } else {
     metrics.contact.element_contact_fraction.assign(mesh.shells.size(), 0.0);
     metrics.contact.element_pressure_kpa.assign(mesh.shells.size(), 0.0);
+    metrics.contact.element_contact_area_mm2.assign(mesh.shells.size(), 0.0);
   }
+  metrics.contact_regions_cm2 = contact_area_by_region_cm2(metrics.contact, options.regions);
   metrics.contact_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();

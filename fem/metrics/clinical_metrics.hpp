@@ -20,7 +20,8 @@ namespace valveplan::fem {
 struct ClinicalMetricsOptions {
   std::vector<int> annulus_loop;    ///< annulus node indices in loop order
   std::vector<int> leaflet_shells;  ///< shells the ROA and the statistics cover
-  std::map<std::string, std::vector<int>> regions;  ///< per-region statistics (name -> shells)
+  std::map<std::string, std::vector<int>>
+      regions;                      ///< per-region statistics and CA (name -> shells)
   double thickness = 0.396;         ///< leaflet thickness h [mm] (the ROA's thickened solid)
   RoaOptions roa;
   ContactAreaOptions contact;
@@ -30,6 +31,8 @@ struct ClinicalMetricsOptions {
 struct ClinicalMetrics {
   RoaResult roa;                       ///< ROA [cm^2] and its regions
   ContactAreaResult contact;           ///< CA (both faces) and the per-element map
+  /// CA per region of the options (both faces) [cm^2]: where the leaflets meet.
+  std::map<std::string, double> contact_regions_cm2;
   RegionalSummary first_principal_strain;      ///< E1 [-] at the options' percentile
   RegionalSummary first_principal_stress_kpa;  ///< S1 [kPa]
   /// Pairs of leaflet shells whose surfaces cross (a leaflet through another or itself):

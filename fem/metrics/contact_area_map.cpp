@@ -51,6 +51,7 @@ ContactAreaResult contact_area_map(const Mesh& mesh, const ContactTerm& term, co
   result.surface_area_mm2.assign(surface_count, 0.0);
   result.element_contact_fraction.assign(shell_count, 0.0);
   result.element_pressure_kpa.assign(shell_count, 0.0);
+  result.element_contact_area_mm2.assign(shell_count, 0.0);
   std::vector<double> element_area(shell_count, 0.0);
   std::vector<Vec3> normal(shell_count, Vec3::Zero());
   std::vector<char> has_normal(shell_count, 0);
@@ -68,17 +69,30 @@ ContactAreaResult contact_area_map(const Mesh& mesh, const ContactTerm& term, co
     ++result.contact_points;
     result.area_mm2 += t.area;
     result.surface_area_mm2[t.surface] += t.area;
-    result.element_contact_fraction[t.element] += t.area;
+    result.element_contact_area_mm2[t.element] += t.area;
     result.element_pressure_kpa[t.element] += 1e3 * pressure * t.area;
   }
   for (int e = 0; e < shell_count; ++e) {
     if (!(element_area[e] > 0.0)) continue;
-    result.element_contact_fraction[e] /= element_area[e];
+    result.element_contact_fraction[e] = result.element_contact_area_mm2[e] / element_area[e];
     result.element_pressure_kpa[e] /= element_area[e];
   }
   result.area_cm2 = result.area_mm2 / 100.0;
   result.one_sided_area_cm2 = 0.5 * result.area_cm2;
   return result;
+}
+
+std::map<std::string, double> contact_area_by_region_cm2(
+    const ContactAreaResult& result, const std::map<std::string, std::vector<int>>& regions) {
+  const int shell_count = static_cast<int>(result.element_contact_area_mm2.size());
+  std::map<std::string, double> areas;
+  for (const auto& [name, shells] : regions) {
+    double area = 0.0;
+    for (const int e : shells)
+      if (e >= 0 && e < shell_count) area += result.element_contact_area_mm2[e];
+    areas[name] = area / 100.0;
+  }
+  return areas;
 }
 
 }  // namespace valveplan::fem

@@ -23,6 +23,8 @@
 // then rounded within about R_out).
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "fem/core/check.hpp"
@@ -54,11 +56,20 @@ struct ContactAreaResult {
   /// Per mesh shell: area-weighted mean normal contact pressure of its Gauss points [kPa]
   /// (points out of contact count as 0).
   std::vector<double> element_pressure_kpa;
+  /// Per mesh shell: the current area of its Gauss points in contact [mm^2]; sums to
+  /// area_mm2.
+  std::vector<double> element_contact_area_mm2;
 };
 
 /// CA and the per-element contact map of `term` at state x (see the file comment). `mesh`
 /// is the mesh the term was built on (shell count and nodes for the element normals).
 ContactAreaResult contact_area_map(const Mesh& mesh, const ContactTerm& term, const VectorXd& x,
                                    const ContactAreaOptions& options = {});
+
+/// CA per region [cm^2, both faces]: the in-contact area of the region's shells (indices
+/// into the map's shells; a shell in several regions counts in each, indices out of range
+/// are skipped), e.g. A1-P3 and the commissures of a valve.
+std::map<std::string, double> contact_area_by_region_cm2(
+    const ContactAreaResult& result, const std::map<std::string, std::vector<int>>& regions);
 
 }  // namespace valveplan::fem

@@ -419,12 +419,13 @@ TEST_F(ResultWriterTest, SummaryHoldsStatusStepsAndDisplacementPerSet) {
   EXPECT_FALSE(summary["version"].get<std::string>().empty());
 }
 
-TEST_F(ResultWriterTest, SummaryCountsCrossingLeafletShells) {
+TEST_F(ResultWriterTest, SummaryCarriesCrossingsSeedCellsAndRegionalContactArea) {
   scenario_.metrics.enabled = true;
   ClinicalMetrics metrics;
   metrics.roa.area_cm2 = 0.25;
   metrics.crossings = {{0, 2}, {1, 2}};
   metrics.roa.seed_cells = 7;
+  metrics.contact_regions_cm2 = {{"A2", 0.125}, {"P2", 0.25}};
   result_.metrics = {ClinicalMetrics{}, metrics};
   const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
   EXPECT_EQ(summary["crossing_shell_pairs"], 2);  // the final state's
@@ -434,6 +435,9 @@ TEST_F(ResultWriterTest, SummaryCountsCrossingLeafletShells) {
   EXPECT_EQ(summary["metrics"][1]["crossing_shell_pairs"]["count"], 2);
   EXPECT_EQ(summary["metrics"][1]["roa"]["seed_cells"], 7);
   EXPECT_EQ(summary["metrics"][0]["roa"]["seed_cells"], 0);
+  EXPECT_EQ(summary["metrics"][1]["contact_area"]["regions_cm2"]["A2"], 0.125);
+  EXPECT_EQ(summary["metrics"][1]["contact_area"]["regions_cm2"]["P2"], 0.25);
+  EXPECT_TRUE(summary["metrics"][0]["contact_area"]["regions_cm2"].empty());
 }
 
 TEST_F(ResultWriterTest, SummaryUsesTheReportedSetsOnly) {

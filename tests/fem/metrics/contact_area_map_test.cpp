@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 
 #include "fem/metrics/contact_area_map.hpp"
@@ -101,6 +102,28 @@ TEST(ContactAreaMap, ZeroThresholdAddsTheRangeOfThePotential) {
   EXPECT_NEAR(r.surface_area_mm2[1] / expected, 1.0, 0.03);
   // Same as the contact term's own helper (both faces, any non-zero traction).
   EXPECT_NEAR(r.area_mm2, contact_area(term.contact_tractions(x)), 1e-9);
+  // Per element and per region: the in-contact areas add up to each sheet's and to CA.
+  double total = 0.0;
+  for (double a : r.element_contact_area_mm2) total += a;
+  EXPECT_NEAR(total, r.area_mm2, 1e-12);
+  std::vector<int> upper_left, upper_right;  // the upper sheet split at x = 4
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 40; ++i)
+      (i < 20 ? upper_left : upper_right).push_back(sheets.upper[j * 40 + i]);
+  const std::map<std::string, double> regions =
+      contact_area_by_region_cm2(r, {{"lower", sheets.lower},
+                                     {"upper", sheets.upper},
+                                     {"upper_left", upper_left},
+                                     {"upper_right", upper_right},
+                                     {"out_of_range", {-1, 1 << 30}}});
+  EXPECT_NEAR(regions.at("lower"), r.surface_area_mm2[0] / 100.0, 1e-14);
+  EXPECT_NEAR(regions.at("upper"), r.surface_area_mm2[1] / 100.0, 1e-14);
+  // The upper sheet's left half ([2, 4]) lies over the lower sheet; its right half sees
+  // the lower sheet's edge within the reach only.
+  EXPECT_NEAR(regions.at("upper_left"), 0.06, 0.03 * 0.06);
+  EXPECT_NEAR(regions.at("upper_right") * 100.0, expected - 6.0, 0.1 * (expected - 6.0));
+  EXPECT_NEAR(regions.at("upper_left") + regions.at("upper_right"), regions.at("upper"), 1e-14);
+  EXPECT_EQ(regions.at("out_of_range"), 0.0);
   // Only the upper surface counted.
   ContactAreaOptions upper_only;
   upper_only.surfaces = {1};

@@ -2,11 +2,12 @@
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium, the dilated
 // and prolapse valves leak (ROA > 0.2 cm^2; the prolapse's 0.38 misses the 0.4);
-// P2 billows above the annular plane; no leaflet passes through another or through itself
-// (no pair of leaflet shells crosses, fem/metrics/surface_intersections.hpp, and every
-// interacting contact pair stays apart); and the same valve written as .feb, .inp and .vtk
-// and read back
-// is in equilibrium at that state with the same metrics within 1 %. Slow: minutes.
+// P2 billows above the annular plane; the normal valve coapts in every segment, A2-P2
+// included, and the prolapse's P2 has lost its coaptation (CA by region, which adds up to
+// CA); no leaflet passes through another or through itself (no pair of leaflet shells
+// crosses, fem/metrics/surface_intersections.hpp, and every interacting contact pair stays
+// apart); and the same valve written as .feb, .inp and .vtk and read back is in
+// equilibrium at that state with the same metrics within 1 %. Slow: minutes.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -70,6 +71,20 @@ void print_closure(const char* name, const Closure& c) {
               name, m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
               highest_above_annulus(c, c.result.positions.back(), "P2"),
               c.result.newton_iterations, m.crossings.size(), m.roa.seed_cells);
+  std::printf("  CA by region [cm^2]:");
+  for (const auto& [region, area] : m.contact_regions_cm2)
+    std::printf(" %s %.4f", region.c_str(), area);
+  std::printf("\n");
+}
+
+/// The segments and commissures partition the generated leaflets, so their CA adds up to
+/// the whole.
+void expect_regional_contact_adds_up(const ClinicalMetrics& m) {
+  double segments = 0.0;
+  for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3", "commissural_anterolateral",
+                             "commissural_posteromedial"})
+    segments += m.contact_regions_cm2.at(region);
+  EXPECT_NEAR(segments, m.contact.area_cm2, 1e-9 * m.contact.area_cm2);
 }
 
 /// Round trip: the same valve from .feb, .inp and .vtk (with its side file) is in
@@ -147,6 +162,9 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   EXPECT_GE(m.roa.seed_cells, 20);
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
+  // ... and has lost its coaptation with A2 (the normal valve's P2 has ~0.1 cm^2).
+  expect_regional_contact_adds_up(m);
+  EXPECT_LT(m.contact_regions_cm2.at("P2"), 0.02);
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
   EXPECT_EQ(m.crossings.size(), 0u);    // no leaflet passes through another
   EXPECT_GT(m.s1_p95_kpa, 50.0);
@@ -163,6 +181,10 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   print_closure("normal", c);
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
+  // Coaptation along the whole line, the central A2-P2 included (~0.09 and ~0.10 cm^2).
+  expect_regional_contact_adds_up(m);
+  for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3"})
+    EXPECT_GT(m.contact_regions_cm2.at(region), 0.03) << region;
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
   EXPECT_EQ(m.crossings.size(), 0u);    // no leaflet passes through another
 }
