@@ -213,20 +213,12 @@ int main(int argc, char** argv) {
                     contact_area_map(valve.mesh, *build.contact, x, options).area_cm2);
       }
       std::printf("\n");
-      // Where the contact area is: per region (shell set) and by the contacting pairs'
-      // reference distance (a pair that starts close, e.g. across a commissure's fold, is
-      // excluded below the mesh size, so that share moves with the mesh).
-      const ContactAreaResult map = contact_area_map(valve.mesh, *build.contact, x);
-      std::vector<double> element_area(valve.mesh.shells.size(), 0.0);
-      for (const ContactPointTraction& t : build.contact->contact_tractions(x))
-        element_area[t.element] += t.area;
-      std::map<std::string, double> region_area;
-      for (std::size_t e = 0; e < valve.mesh.shells.size(); ++e)
-        if (map.element_contact_fraction[e] > 0.0)
-          region_area[sets_of(static_cast<int>(e))] +=
-              map.element_contact_fraction[e] * element_area[e];
+      // Where the contact area is: per region (the metrics' regions) and by the contacting
+      // pairs' reference distance (a pair that starts close, e.g. across a commissure's
+      // fold, is excluded below the mesh size, so that share moves with the mesh).
       std::printf("    CA by region [mm^2]:");
-      for (const auto& [names, area] : region_area) std::printf(" %s %.2f |", names.c_str(), area);
+      for (const auto& [region, area] : m.contact_regions_cm2)
+        std::printf(" %s %.2f |", region.c_str(), 100.0 * area);
       std::printf("\n");
       const std::vector<ContactGaussPoint>& points = build.contact->gauss_points();
       std::map<int, int> by_distance;
