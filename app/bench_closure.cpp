@@ -167,10 +167,12 @@ int main(int argc, char** argv) {
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     std::printf(
-        "  metrics: ROA %.4f cm^2 (%zu regions, %d seed cells, %.2f s) | CA %.4f cm^2 both "
+        "  metrics: ROA %.4f cm^2 (%zu regions, %d seed cells, wrap %d iterations%s, %.2f s) | "
+        "CA %.4f cm^2 both "
         "faces (%.3f s) | E1 p95 %.4f | S1 p95 %.1f kPa (%.3f s)\n",
-        m.roa.area_cm2, m.roa.regions.size(), m.roa.seed_cells, m.roa_seconds,
-        m.contact.area_cm2, m.contact_seconds, m.e1_p95, m.s1_p95_kpa, m.statistics_seconds);
+        m.roa.area_cm2, m.roa.regions.size(), m.roa.seed_cells, m.roa.shrink.iterations,
+        m.roa.shrink.converged ? "" : " NOT CONVERGED", m.roa_seconds, m.contact.area_cm2,
+        m.contact_seconds, m.e1_p95, m.s1_p95_kpa, m.statistics_seconds);
     // Where the orifices are, in the valve frame (x: commissure to commissure, y: toward
     // the anterior annulus, z: toward the atrium) [mm].
     for (const OrificeRegion& region : m.roa.regions) {

@@ -272,6 +272,8 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
   for (int i = 0; i < free_count; ++i) anchor[i] = patch->nodes[free_nodes[i]];
   std::vector<Vec3> previous_gradient(free_count, Vec3::Zero());
   std::vector<double> relaxation(free_count, 1.0);
+  std::vector<Vec3> moves(free_count, Vec3::Zero());  // each free node's last move
+  std::vector<double> under_relaxation(free_count, 1.0);
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     int attracted = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : attracted) if (free_count > 256)
@@ -309,10 +311,13 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
     solver.factorize(matrix);
     VP_CHECK(solver.info() == Eigen::Success, "shrink-wrap system not positive definite");
     const Eigen::MatrixX3d solution = solver.solve(rhs);
-    std::vector<Vec3> moves(free_count);
     for (int i = 0; i < free_count; ++i) {
       Vec3& p = patch->nodes[free_nodes[i]];
       Vec3 move = solution.row(i).transpose() - p;
+      // A node that would move back along its last move is in a two-cycle: its move is
+      // under-relaxed (halved each time), which leaves the fixed point where it was.
+      if (move.dot(moves[i]) < -0.5 * move.norm() * moves[i].norm()) under_relaxation[i] *= 0.5;
+      move *= under_relaxation[i];
       const double allowed = std::max(0.9 * (distance[i] - wrap), 0.25 * h);
       const double length = move.norm();
       if (length > allowed) move *= allowed / length;

@@ -44,7 +44,15 @@
 // mu = smoothing weight, eps = 1e-4 (damping). The anchors keep the even spacing of the
 // drop: without them the uniform Laplacian slides the attracted nodes along the leaflets
 // towards the graph's harmonic embedding, which drains nodes from V-shaped zones and from
-// the centre of the patch, where orifices are. A node moves at most
+// the centre of the patch, where orifices are. A node whose new move points back against
+// its last one (cosine below -1/2) is in a two-cycle (its closest point alternating
+// between two leaflet surfaces less than 60 deg apart, which the test on g does not see):
+// its moves are halved from then on, each time again. Unlike the halving of the step above
+// this under-relaxation leaves the fixed point, the wrapped shape, where it was. Without
+// it one node of each closed valve cycled for good (the prolapse's node 954 between 2.34
+// and 2.44 mm from the leaflets, the largest move stuck at 0.122 mm at 60, 120 and 240
+// iterations) and the wrap never converged; ROA at convergence, built-in valves: normal 0
+// (was 0), prolapse 0.375 cm^2 (0.377), dilated 0.633 (0.632). A node moves at most
 // max(0.9 (d - d_w), h/4): never through the leaflet (a move shorter than d - d_w keeps
 // it outside the thickened layer). Iterations stop when the largest move along the patch's
 // vertex normal falls below tolerance x h (sliding within the patch, as the smoothing

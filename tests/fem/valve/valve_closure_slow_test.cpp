@@ -77,9 +77,10 @@ void print_closure(const char* name, const Closure& c) {
   std::printf("\n");
 }
 
-/// The segments and commissures partition the generated leaflets, so their CA adds up to
-/// the whole.
-void expect_regional_contact_adds_up(const ClinicalMetrics& m) {
+/// The ROA's shrink-wrap converged, and the segments and commissures, which partition the
+/// generated leaflets, have CA adding up to the whole.
+void expect_wrap_converged_and_regions_add_up(const ClinicalMetrics& m) {
+  EXPECT_TRUE(m.roa.shrink.converged) << m.roa.message;  // the ROA's wrap settled
   double segments = 0.0;
   for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3", "commissural_anterolateral",
                              "commissural_posteromedial"})
@@ -163,7 +164,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
   // ... and has lost its coaptation with A2 (the normal valve's P2 has ~0.1 cm^2).
-  expect_regional_contact_adds_up(m);
+  expect_wrap_converged_and_regions_add_up(m);
   EXPECT_LT(m.contact_regions_cm2.at("P2"), 0.02);
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
   EXPECT_EQ(m.crossings.size(), 0u);    // no leaflet passes through another
@@ -182,7 +183,7 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
   // Coaptation along the whole line, the central A2-P2 included (~0.09 and ~0.10 cm^2).
-  expect_regional_contact_adds_up(m);
+  expect_wrap_converged_and_regions_add_up(m);
   for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3"})
     EXPECT_GT(m.contact_regions_cm2.at(region), 0.03) << region;
   EXPECT_GT(closest_pair(c, x), 0.05);  // the barrier holds between interacting pairs
@@ -195,6 +196,7 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   const ClinicalMetrics& m = c.result.metrics.back();
   print_closure("dilated", c);
   EXPECT_GT(m.roa.area_cm2, 0.2);
+  expect_wrap_converged_and_regions_add_up(m);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
   EXPECT_EQ(m.crossings.size(), 0u);
   expect_round_trip(c);  // on a leaking valve, so that the ROA comparison means something
