@@ -20,8 +20,8 @@ namespace valveplan::fem {
 struct ClinicalMetricsOptions {
   std::vector<int> annulus_loop;    ///< annulus node indices in loop order
   std::vector<int> leaflet_shells;  ///< shells the ROA and the statistics cover
-  std::map<std::string, std::vector<int>>
-      regions;                      ///< per-region statistics and CA (name -> shells)
+  /// Regions (name -> shells) of the per-region statistics and CA.
+  std::map<std::string, std::vector<int>> regions;
   double thickness = 0.396;         ///< leaflet thickness h [mm] (the ROA's thickened solid)
   RoaOptions roa;
   ContactAreaOptions contact;

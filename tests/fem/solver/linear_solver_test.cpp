@@ -26,6 +26,20 @@ SparseMatrix laplacian(int n, double diagonal_shift) {
   return a;
 }
 
+// `a` plus a localized antisymmetric part, as follower pressure produces: +value at
+// (i, i + 1) and -value at (i + 1, i) for every `stride`-th i.
+SparseMatrix with_skew(const SparseMatrix& a, int stride, double value) {
+  const int n = static_cast<int>(a.rows());
+  Triplets skew;
+  for (int i = 0; i + 1 < n; i += stride) {
+    skew.emplace_back(i, i + 1, value);
+    skew.emplace_back(i + 1, i, -value);
+  }
+  SparseMatrix s(n, n);
+  s.setFromTriplets(skew.begin(), skew.end());
+  return a + s;
+}
+
 VectorXd random_vector(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
@@ -205,15 +219,7 @@ TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
 
 TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   const int n = 300;
-  SparseMatrix a = laplacian(n, 0.05);
-  Triplets skew;  // a localized antisymmetric part, as follower pressure produces
-  for (int i = 0; i + 1 < n; i += 7) {
-    skew.emplace_back(i, i + 1, 0.3);
-    skew.emplace_back(i + 1, i, -0.3);
-  }
-  SparseMatrix s(n, n);
-  s.setFromTriplets(skew.begin(), skew.end());
-  a = a + s;
+  const SparseMatrix a = with_skew(laplacian(n, 0.05), 7, 0.3);
   const VectorXd b = random_vector(n, 3);
   LinearSolver solver;
   ASSERT_TRUE(solver.factorize(a, false).ok);
@@ -234,15 +240,7 @@ TEST(LinearSolver, RunsSerialAndRestoresTheCallersThreadSettings) {
   omp_set_num_threads(2);
   omp_set_max_active_levels(2);
   const int n = 300;
-  SparseMatrix a = laplacian(n, -0.5);  // indefinite: the shift search runs
-  Triplets skew;
-  for (int i = 0; i + 1 < n; i += 5) {
-    skew.emplace_back(i, i + 1, 0.2);
-    skew.emplace_back(i + 1, i, -0.2);
-  }
-  SparseMatrix s(n, n);
-  s.setFromTriplets(skew.begin(), skew.end());
-  a = a + s;
+  const SparseMatrix a = with_skew(laplacian(n, -0.5), 5, 0.2);  // indefinite: shifted
   const VectorXd b = random_vector(n, 5);
   LinearSolver solver;
   const LinearSolveReport f = solver.factorize(a, false);
