@@ -6,11 +6,17 @@
 //   valveplan-bench-closure [--valve builtin:prolapse] [--mesh-size 1.0] [--damping C]
 //                           [--increment DT] [--rounds N] [--log on] [--log-every N] [--out DIR]
 //                           [--samples N] [--set "generator_key = value"]...
+//                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
 // samples is the run-to-run scatter a change must beat (README, "How much the closed state
 // depends on the path").
+// Every run prints the coaptation gap on cuts, an orifice estimate independent of the ROA
+// (fem/metrics/coaptation_gap.hpp). --roa-variants on also prints the ROA with the metric's
+// own parameters moved (patch h/2 and 2h, shrink step 0.3 and 0.8, 17 rays per cone).
+// --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
+// closure and prints those two for a saved state of the same valve and mesh.
 #include <omp.h>
 
 #include <algorithm>
@@ -19,6 +25,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,7 +33,9 @@
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/io/vtk_writer.hpp"
+#include "fem/metrics/coaptation_gap.hpp"
 #include "fem/metrics/contact_area_map.hpp"
+#include "fem/metrics/leaflet_surface.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -89,6 +98,88 @@ void print_spread(const char* name, std::vector<double> values, const char* form
   std::printf(" (min / median / max)\n");
 }
 
+/// The closed state x (3 DOFs per node, doubles, native byte order) to `path`.
+void write_state(const std::string& path, const VectorXd& x) {
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error("cannot write " + path);
+  const std::size_t written = std::fwrite(x.data(), sizeof(double), x.size(), file);
+  std::fclose(file);
+  if (written != static_cast<std::size_t>(x.size()))
+    throw std::runtime_error("short write " + path);
+}
+
+/// A state written by write_state for a mesh of `node_count` nodes.
+VectorXd read_state(const std::string& path, int node_count) {
+  VectorXd x(3 * node_count);
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw std::runtime_error("cannot read " + path);
+  const std::size_t read = std::fread(x.data(), sizeof(double), x.size(), file);
+  const bool more = std::fgetc(file) != EOF;
+  std::fclose(file);
+  if (read != static_cast<std::size_t>(x.size()) || more)
+    throw std::runtime_error(path + " is not a state of this valve's " +
+                             std::to_string(node_count) + " nodes");
+  return x;
+}
+
+/// The coaptation gap on cuts 0.1 mm apart across the commissural line (A1-A3 against
+/// P1-P3 and the commissural leaflets): an orifice estimate independent of the ROA's wrap
+/// and rays (fem/metrics/coaptation_gap.hpp), with the open cuts 1 mm apart in the valve
+/// frame.
+void print_coaptation_gap(const ValveModel& valve, const Scenario& scenario, const VectorXd& x) {
+  std::vector<int> anterior, posterior;
+  for (const char* set : {"A1", "A2", "A3"})
+    for (int e : valve.mesh.shell_sets.at(set)) anterior.push_back(e);
+  for (const char* set :
+       {"P1", "P2", "P3", "commissural_anterolateral", "commissural_posteromedial"})
+    for (int e : valve.mesh.shell_sets.at(set)) posterior.push_back(e);
+  const Vec3 al = x.segment<3>(3 * valve.landmarks.commissure_anterolateral);
+  const Vec3 pm = x.segment<3>(3 * valve.landmarks.commissure_posteromedial);
+  const CoaptationGapProfile gap =
+      coaptation_gap_profile(valve.mesh, x, anterior, posterior, al, pm, scenario.thickness, 0.1);
+  double widest = 0.0;
+  for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
+  std::printf(
+      "    coaptation gap on %zu cuts: %.4f cm^2, open over %.1f mm, widest %.2f mm "
+      "(%.3f s)\n",
+      gap.cuts.size(), gap.area_cm2, gap.open_length, widest, gap.seconds);
+  for (std::size_t k = 0; k < gap.cuts.size(); k += 10) {
+    const CoaptationCut& cut = gap.cuts[k];
+    if (cut.gap <= 0.0) continue;
+    const Vec3 a = valve.landmarks.frame.to_local(cut.point_a);
+    const Vec3 b = valve.landmarks.frame.to_local(cut.point_b);
+    std::printf(
+        "      s %.1f mm: gap %.2f mm between A (%.1f, %.1f, %.1f) and P (%.1f, %.1f, "
+        "%.1f)\n",
+        cut.position, cut.gap, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  }
+}
+
+/// The ROA at x with the metric's own numerical parameters moved: how much of it is the
+/// method's (README, "The ROA metric").
+void print_roa_variants(const ValveModel& valve, const Scenario& scenario, const VectorXd& x) {
+  const ClinicalMetricsOptions base = metrics_options(scenario, valve.mesh);
+  for (int v = 0; v < 6; ++v) {
+    RoaOptions o = base.roa;
+    const char* name = "defaults";
+    if (v == 1) o.resolution = 0.5 * base.thickness, name = "patch h/2";
+    if (v == 2) o.resolution = 2.0 * base.thickness, name = "patch 2h";
+    if (v == 3) o.step_fraction = 0.3, name = "beta 0.3";
+    if (v == 4) o.step_fraction = 0.8, name = "beta 0.8";
+    if (v == 5) o.rays_per_side = 17, name = "17 rays";
+    const RoaResult r = regurgitant_orifice_area(valve.mesh, x, base.leaflet_shells,
+                                                 base.annulus_loop, base.thickness, o);
+    const Vec3 d = r.regions.empty()
+                       ? Vec3::Zero()
+                       : Vec3(valve.landmarks.frame.axes.transpose() * r.regions[0].direction);
+    std::printf(
+        "    ROA, %-9s %.4f cm^2, %zu region(s), %d seeds, wrap %d%s, %.2f s, D (%.2f, "
+        "%.2f, %.2f)\n",
+        name, r.area_cm2, r.regions.size(), r.seed_cells, r.shrink.iterations,
+        r.shrink.converged ? "" : " NOT CONVERGED", r.seconds, d.x(), d.y(), d.z());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,7 +188,8 @@ int main(int argc, char** argv) {
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
   int rounds = -1, log_every = 50, samples = 1;
   bool log = false;
-  std::string out, settings;
+  std::string out, settings, save_state, load_state;
+  bool roa_variants = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;
@@ -110,6 +202,9 @@ int main(int argc, char** argv) {
     if (key == "--out") out = value;
     if (key == "--samples") samples = std::max(1, std::stoi(value));
     if (key == "--set") settings += value + "\n";
+    if (key == "--save-state") save_state = value;
+    if (key == "--load-state") load_state = value;
+    if (key == "--roa-variants") roa_variants = value == "on";
   }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
@@ -149,6 +244,13 @@ int main(int argc, char** argv) {
     };
   // The solver options the scenario cannot set (benchmark experiments).
   if (rounds > 0) scenario.solver.max_damped_steps = rounds;
+  if (!load_state.empty()) {
+    // The metrics' checks on a saved state, without the closure.
+    const VectorXd x = read_state(load_state, valve.mesh.node_count());
+    print_coaptation_gap(valve, scenario, x);
+    if (roa_variants) print_roa_variants(valve, scenario, x);
+    return 0;
+  }
   const SimulationResult result = simulate(scenario, valve.mesh, hooks);
   const double wall = seconds_since(start);
   const Sample first = sample_of(result, scenario.solver.mass_damping);
@@ -181,6 +283,7 @@ int main(int argc, char** argv) {
                   local.y(), local.z());
     }
     const VectorXd& x = result.positions.back();
+    if (!save_state.empty()) write_state(save_state, x);
     double highest = -1e300;
     for (int e : valve.mesh.shell_sets.at("P2"))
       for (int k = 0; k < valve.mesh.shells[e].node_count(); ++k)
@@ -188,6 +291,8 @@ int main(int argc, char** argv) {
                                         .to_local(x.segment<3>(3 * valve.mesh.shells[e].nodes[k]))
                                         .z());
     std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
+    print_coaptation_gap(valve, scenario, x);
+    if (roa_variants) print_roa_variants(valve, scenario, x);
     // Leaflet shells through each other (or themselves): where, by shell set.
     std::printf("    crossing shell pairs: %zu (%.3f s)\n", m.crossings.size(), m.crossings_seconds);
     auto sets_of = [&](int shell) {

@@ -51,7 +51,8 @@
 // this under-relaxation leaves the fixed point, the wrapped shape, where it was. Without
 // it one node of each closed valve cycled for good (the prolapse's node 954 between 2.34
 // and 2.44 mm from the leaflets, the largest move stuck at 0.122 mm at 60, 120 and 240
-// iterations) and the wrap never converged; ROA at convergence, built-in valves: normal 0
+// iterations) and the wrap never converged; ROA at convergence (then measured along the
+// seeds' direction; orifice_regions.hpp now searches it), built-in valves: normal 0
 // (was 0), prolapse 0.375 cm^2 (0.377), dilated 0.633 (0.632). A node moves at most
 // max(0.9 (d - d_w), h/4): never through the leaflet (a move shorter than d - d_w keeps
 // it outside the thickened layer). Iterations stop when the largest move along the patch's

@@ -145,13 +145,15 @@ RoaResult regurgitant_orifice_area(const Mesh& mesh, const VectorXd& x,
   }
 
   // 6. Regions grown from the confirmed cells to the leaflet edges.
-  std::vector<char> confirmed(cell_count);
+  std::vector<char> confirmed(cell_count), off_leaflets(cell_count);
   for (int t = 0; t < cell_count; ++t) {
     confirmed[t] = cells[t].confirmed;
+    off_leaflets[t] = cells[t].candidate;
     result.seed_cells += cells[t].confirmed;
   }
-  const GrownRegions grown = grow_orifice_regions(patch, confirmed, blockers, options.subdivisions,
-                                                  options.minimum_region_factor * h * h, u);
+  const GrownRegions grown =
+      grow_orifice_regions(patch, confirmed, off_leaflets, blockers, options.subdivisions,
+                           options.minimum_region_factor * h * h, u);
   for (const GrownRegion& g : grown.regions) {
     OrificeRegion region;
     region.area_cm2 = g.area_mm2 / 100.0;

@@ -30,28 +30,34 @@
 //     stopped by the leaflets' root at the annulus). A side passes when at least
 //     clear_fraction of its rays are clear; the cell is confirmed when both sides pass
 //     (flow can cross the valve there both ways).
-//  6. Regions (orifice_regions.hpp). Confirmed cells sharing edges form seeds; each, with
-//     direction D = its unit vector area (sum of cell area x oriented normal: the normal
-//     of the plane onto which it projects largest), grows breadth-first, largest seed
-//     first, into neighbouring cells (the band between the confirmed cells and the
-//     leaflets that step 4 cut off): every reached cell is cut into s^2 equal
-//     sub-triangles (s = subdivisions) and its orifice fraction phi is the share of
-//     sub-triangle centroids whose two rays +-D are clear; cells with phi > 0 join the
-//     region and grow it further. Regions that meet are merged. A region's area is its
-//     open area projected along D, sum phi |n_c . D| (cell area); regions smaller than
+//  6. Regions (orifice_regions.hpp). Confirmed cells sharing edges form seeds; each grows,
+//     largest seed first, into neighbouring cells (the band between the confirmed cells and
+//     the leaflets that step 4 cut off) that are open to some line along a direction D
+//     (phi > 0: some of the cell's s^2 sub-triangle centroids, s = subdivisions, have both
+//     rays +-D clear) or lie off the leaflets. Its area is its open shadow along D: the
+//     lines along D, on a grid of (patch edge) / s across it, that cross the region at a
+//     point whose rays both ways are clear, each line once. D is the direction within 60 deg
+//     of the seeds' unit vector area in which that shadow is largest (a survey, then a
+//     pattern search). Regions that meet are merged; regions smaller than
 //     minimum_region_factor x h^2 are dropped.
 // ROA = the sum of the kept regions' areas, in cm^2 (1 cm^2 = 100 mm^2).
 //
 // What it measures: the area of the opening between the thickened leaflets as seen along
-// D, i.e. the shadow the rays along D find open. Its edge is the shadow of the solid's
-// edge, to within 1/s of a patch cell, whatever the exact shape of the patch where it bends
-// over a free edge (hence the projection: the patch's own area there depends on the
-// resolution). A free edge where the leaflet slopes by alpha from the plane normal to D
-// casts a shadow (h/2) sin alpha wider than the mid-surface edge (its upper corner sticks
-// out when the leaflet falls towards the hole, its lower corner when it rises), so a gap g
-// between two such edges measures g - h sin alpha: g between horizontal edges, g - h
-// between parallel vertical sheets. A gap narrower than about h holds no candidate (its
-// middle, h/2 above the edges, is within 0.7 h of them) and counts as closed.
+// the direction from which it looks largest: the cross-section, across that direction, of
+// the straight lines of sight through the valve. It is a lower bound of the anatomic
+// orifice (every surface spanning the orifice is crossed by each of those lines), and it
+// depends on the wrapped patch only through which of its cells a region reaches. Its
+// edge is the shadow of the solid's edge, to within the grid. A free edge where the
+// leaflet slopes by alpha from the plane normal to D casts a shadow (h/2) sin alpha
+// wider than the mid-surface edge (its upper corner sticks out when the leaflet falls
+// towards the hole, its lower corner when it rises), so a gap g between two such edges
+// measures g - h sin alpha: g between horizontal edges, g - h between parallel vertical
+// sheets. A gap narrower than about h holds no candidate (its middle, h/2 above the edges,
+// is within 0.7 h of them) and counts as closed. An orifice whose opening turns along its
+// length (a slit along a curved coaptation line) is seen whole from no one direction and
+// measures short of its anatomic area: the dilated valve's 0.69 cm^2 against 0.80 for the
+// coaptation gap summed over cuts (coaptation_gap.hpp, another lower bound), where the
+// prolapse's window gives 0.59 against 0.63.
 //
 // Limits. Straight rays only, but a ray may end on the chamber's wall: an orifice that
 // opens sideways under a billowing leaflet is confirmed when its rays run under the billow
@@ -60,8 +66,8 @@
 // orifice behind which leaflet tissue lies across every line of sight in the cone (flow
 // that must turn around a flap) is not confirmed, as in SlicerHeart. The
 // patch is laid from the atrial side along u, so an opening hidden under an overhanging
-// leaflet from that side is not reached. A strongly curved orifice loses 1 - cos(theta)
-// of its area where its normal turns by theta from D. Difference from SlicerHeart's
+// leaflet from that side is not reached. A curved orifice loses 1 - cos(theta) of its
+// area where its opening turns by theta from D. Difference from SlicerHeart's
 // module, which reports the area of the cells beyond 0.7 h: that misses a band about h/2
 // wide along every orifice edge (40 % of a 1 mm gap); step 6 grows the regions back to the
 // edges.
@@ -102,7 +108,7 @@ struct RoaOptions {
 struct OrificeRegion {
   double area_cm2 = 0.0;          ///< [cm^2]
   Vec3 centroid = Vec3::Zero();   ///< area-weighted centroid [mm]
-  Vec3 direction = Vec3::Zero();  ///< D, unit (sign arbitrary)
+  Vec3 direction = Vec3::Zero();  ///< D: the direction it is measured along (unit, sign arbitrary)
   int cell_count = 0;             ///< patch cells with phi > 0
 };
 
@@ -111,7 +117,7 @@ struct OrificeCell {
   double distance = 0.0;          ///< centroid distance to the leaflet mid-surface [mm]
   bool candidate = false;         ///< step 4
   bool confirmed = false;         ///< step 5
-  double orifice_fraction = 0.0;  ///< phi of step 6 (0 outside kept regions)
+  double orifice_fraction = 0.0;  ///< phi of step 6, along the region's D (0 outside kept regions)
   int region = -1;                ///< index into RoaResult::regions, -1 = none
 };
 

@@ -270,7 +270,7 @@ bool TriangleBvh::any_hit(const Vec3& origin, const Vec3& direction, double t_ma
     if (node.left < 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const double t = ray_triangle_parameter(origin, direction, triangles_[order_[k]]);
-        if (t > t_min && t <= t_max) return true;
+        if (t > t_min && t <= t_max && t < kInfinity) return true;  // +inf: a miss
       }
       continue;
     }

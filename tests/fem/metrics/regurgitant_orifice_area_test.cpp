@@ -151,7 +151,9 @@ TEST(RegurgitantOrificeArea, SaddleAnnulusRigidMotionAndTriangles) {
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_NEAR(r.area_mm2 / expected, 1.0, 0.03);
   EXPECT_NEAR((r.regions[0].centroid - Vec3(5.0, -3.0, 40.0)).norm(), 0.0, 0.3);
-  EXPECT_NEAR(std::abs(r.regions[0].direction.dot(rotation * Vec3::UnitZ())), 1.0, 1e-3);
+  // D within ~4 deg of the slit's normal (the search for the largest shadow stops at 2 deg
+  // steps; the saddle tilts the slit's edges by up to 7 deg).
+  EXPECT_NEAR(std::abs(r.regions[0].direction.dot(rotation * Vec3::UnitZ())), 1.0, 3e-3);
 }
 
 TEST(RegurgitantOrificeArea, TwoSlitsGiveTwoRegionsAndCellFlagsAddUp) {
@@ -173,7 +175,9 @@ TEST(RegurgitantOrificeArea, TwoSlitsGiveTwoRegionsAndCellFlagsAddUp) {
   EXPECT_NEAR(r.regions[0].area_cm2 / 0.06, 1.0, 0.03);
   EXPECT_NEAR(r.regions[1].area_cm2 / 0.02, 1.0, 0.03);
   EXPECT_NEAR(r.regions[1].centroid.y(), 3.0, 0.1);
-  // Per-cell output: fractions only in kept regions, and they add up to the total.
+  // Per-cell output: fractions only in kept regions, and (flat slits: no cell hides
+  // another) their projected areas add up to the total, which counts each line of sight
+  // once, to within the sampling of the two (16 points per cell, a grid of h/4).
   double sum = 0.0;
   for (std::size_t t = 0; t < r.cells.size(); ++t) {
     const OrificeCell& c = r.cells[t];
@@ -187,7 +191,7 @@ TEST(RegurgitantOrificeArea, TwoSlitsGiveTwoRegionsAndCellFlagsAddUp) {
                            .cross(r.patch.nodes[n[2]] - r.patch.nodes[n[0]]);
     sum += c.orifice_fraction * 0.5 * std::abs(cross.dot(r.regions[c.region].direction));
   }
-  EXPECT_NEAR(sum, r.area_mm2, 1e-9);
+  EXPECT_NEAR(sum / r.area_mm2, 1.0, 0.02);
 }
 
 TEST(RegurgitantOrificeArea, BadInputIsRejected) {

@@ -63,13 +63,19 @@ TEST(TriangleBvh, RayHitsMatchBruteForce) {
       if (s > 0.0 && s <= t_max) best = std::min(best, s);
     }
     const TriangleBvh::RayHit hit = bvh.first_hit(origin, direction, t_max);
+    // An unbounded ray: a miss is a miss (a triangle's "no hit" is t = +inf).
+    const double unbounded = std::numeric_limits<double>::infinity();
     if (std::isinf(best)) {
       EXPECT_EQ(hit.triangle, -1);
       EXPECT_FALSE(bvh.any_hit(origin, direction, t_max));
+      if (std::isinf(bvh.first_hit(origin, direction, unbounded).distance)) {
+        EXPECT_FALSE(bvh.any_hit(origin, direction, unbounded));
+      }
     } else {
       ++hits;
       EXPECT_NEAR(hit.distance, best, 1e-12);
       EXPECT_TRUE(bvh.any_hit(origin, direction, t_max));
+      EXPECT_TRUE(bvh.any_hit(origin, direction, unbounded));
       EXPECT_FALSE(bvh.any_hit(origin, direction, 0.999 * best));
     }
   }

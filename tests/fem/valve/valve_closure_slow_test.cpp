@@ -1,7 +1,9 @@
 // Valve closure through the same path as `valveplan simulate` (issue 3 checks): the
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium, the dilated
-// and prolapse valves leak (ROA > 0.2 cm^2; the prolapse's 0.38 misses the issue's 0.4);
+// valve leaks (ROA > 0.2 cm^2) and the prolapse leaks severely (ROA > 0.4 cm^2, the
+// paper's threshold), each ROA within 20 % of the coaptation gap summed over cuts, an
+// estimate by another method (fem/metrics/coaptation_gap.hpp);
 // P2 billows above the annular plane; the normal valve coapts in every segment, A2-P2
 // included, and the prolapse's P2 has lost its coaptation (CA by region, which adds up to
 // CA); no leaflet passes through another or through itself (no pair of leaflet shells
@@ -15,6 +17,7 @@
 #include <filesystem>
 
 #include "fem/io/scenario_reader.hpp"
+#include "fem/metrics/coaptation_gap.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/model_problem.hpp"
 #include "fem/solver/simulation.hpp"
@@ -62,15 +65,33 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
   return highest;
 }
 
+/// The coaptation gap on cuts 0.1 mm apart across the commissural line, A1-A3 against
+/// P1-P3 and the commissural leaflets [cm^2].
+double coaptation_gap_cm2(const Closure& c, const VectorXd& x) {
+  const Mesh& mesh = c.valve.mesh;
+  std::vector<int> anterior, posterior;
+  for (const char* set : {"A1", "A2", "A3"})
+    for (int e : mesh.shell_sets.at(set)) anterior.push_back(e);
+  for (const char* set :
+       {"P1", "P2", "P3", "commissural_anterolateral", "commissural_posteromedial"})
+    for (int e : mesh.shell_sets.at(set)) posterior.push_back(e);
+  return coaptation_gap_profile(mesh, x, anterior, posterior,
+                                x.segment<3>(3 * c.valve.landmarks.commissure_anterolateral),
+                                x.segment<3>(3 * c.valve.landmarks.commissure_posteromedial),
+                                c.scenario.thickness, 0.1)
+      .area_cm2;
+}
+
 /// Prints the closed valve's metrics (visible with ctest --verbose).
 void print_closure(const char* name, const Closure& c) {
   const ClinicalMetrics& m = c.result.metrics.back();
-  std::printf("%s: ROA %.3f cm^2, CA %.3f cm^2, E1 p95 %.3f, S1 p95 %.1f kPa, P2 %.2f mm "
-              "above the annular plane, %d Newton iterations, %zu crossing shell pairs, %d ROA "
-              "seed cells\n",
-              name, m.roa.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
-              highest_above_annulus(c, c.result.positions.back(), "P2"),
-              c.result.newton_iterations, m.crossings.size(), m.roa.seed_cells);
+  std::printf(
+      "%s: ROA %.3f cm^2 (coaptation gap %.3f), CA %.3f cm^2, E1 p95 %.3f, S1 p95 "
+      "%.1f kPa, P2 %.2f mm above the annular plane, %d Newton iterations, %zu crossing "
+      "shell pairs, %d ROA seed cells\n",
+      name, m.roa.area_cm2, coaptation_gap_cm2(c, c.result.positions.back()), m.contact.area_cm2,
+      m.e1_p95, m.s1_p95_kpa, highest_above_annulus(c, c.result.positions.back(), "P2"),
+      c.result.newton_iterations, m.crossings.size(), m.roa.seed_cells);
   std::printf("  CA by region [cm^2]:");
   for (const auto& [region, area] : m.contact_regions_cm2)
     std::printf(" %s %.4f", region.c_str(), area);
@@ -152,14 +173,14 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   const ClinicalMetrics& m = c.result.metrics.back();
   const VectorXd& x = c.result.positions.back();
   print_closure("prolapse", c);
-  // It leaks through a window under the billowing P2 that opens sideways (direction ~73 deg
-  // from the annular axis): confirmed by many cells (~75 at 9 rays per cone; 1-3 before the
-  // ROA's atrial side came from the valve frame and rays could end on the chamber walls),
-  // area 0.38 cm^2 (0.376-0.396 for 9-33 rays per cone). The issue's "ROA > 0.4 (severe)"
-  // is NOT met; "leaks" (> 0.2, the dilated valve's bound) is asserted. See the README,
-  // "The prolapse's P2 elongation and the 0.4 cm² threshold", and docs/closure_history.md,
-  // "The prolapse's orifice".
-  EXPECT_GT(m.roa.area_cm2, 0.2);
+  // It leaks through a window under the billowing P2 that opens sideways: straight lines
+  // pass it only within ~20 deg of the direction it is measured along, 47 deg from the
+  // annular axis toward the anterior leaflet; area 0.59 cm^2 (0.58-0.59 with the metric's
+  // patch at h/2 or 2h, shrink step 0.3 or 0.8, 17 rays per cone; 0.59 at the 0.75 mm
+  // mesh). Severe: above the paper's 0.4 cm^2. The coaptation gap summed over cuts, a
+  // lower bound of the anatomic orifice by other means, gives 0.63.
+  EXPECT_GT(m.roa.area_cm2, 0.4);
+  EXPECT_NEAR(m.roa.area_cm2 / coaptation_gap_cm2(c, x), 1.0, 0.2);
   EXPECT_GE(m.roa.seed_cells, 20);
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
@@ -195,7 +216,10 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   ASSERT_TRUE(c.result.converged) << c.result.message;
   const ClinicalMetrics& m = c.result.metrics.back();
   print_closure("dilated", c);
+  // A slit along the curved coaptation line (0.69 cm^2; the coaptation gap 0.80: seen
+  // from one direction a curved slit shows less than its anatomic area).
   EXPECT_GT(m.roa.area_cm2, 0.2);
+  EXPECT_NEAR(m.roa.area_cm2 / coaptation_gap_cm2(c, c.result.positions.back()), 1.0, 0.2);
   expect_wrap_converged_and_regions_add_up(m);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
   EXPECT_EQ(m.crossings.size(), 0u);
