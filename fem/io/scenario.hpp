@@ -146,6 +146,13 @@ struct MetricsSpec {
   std::array<double, 3> atrial_direction{0.0, 0.0, 0.0};
   double contact_pressure_threshold_kpa = 0.0;  ///< CA: minimum normal pressure [kPa]
   double percentile = 95.0;            ///< E1/S1 percentile [%]
+  /// Coaptation gap on cuts (fem/metrics/coaptation_gap.hpp): the shell sets of its two
+  /// sides and the node set of the line's two ends; computed when all three are set
+  /// (valves: "anterior"; "posterior" and "commissural"; "commissures").
+  std::vector<std::string> coaptation_anterior;
+  std::vector<std::string> coaptation_posterior;
+  std::string coaptation_line_set;
+  double coaptation_spacing = 0.1;     ///< between cuts [mm]
   bool area_weighted = false;          ///< area-weighted percentiles and means
 };
 

@@ -347,6 +347,14 @@ MetricsSpec read_metrics(const TomlTableReader& table, MetricsSpec metrics) {
       "percentile", metrics.percentile, [](double v) { return v >= 0.0 && v <= 100.0; },
       "in [0, 100] [%]");
   metrics.area_weighted = table.boolean("area_weighted").value_or(metrics.area_weighted);
+  metrics.coaptation_anterior =
+      table.strings("coaptation_anterior").value_or(metrics.coaptation_anterior);
+  metrics.coaptation_posterior =
+      table.strings("coaptation_posterior").value_or(metrics.coaptation_posterior);
+  metrics.coaptation_line_set =
+      table.string("coaptation_line_set").value_or(metrics.coaptation_line_set);
+  metrics.coaptation_spacing =
+      table.real_in("coaptation_spacing_mm", metrics.coaptation_spacing, positive, "> 0 [mm]");
   return metrics;
 }
 
@@ -508,10 +516,11 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
 
   if (const toml::table* table = root.table("metrics"))
     scenario.metrics = read_metrics(
-        TomlTableReader(
-            *table, "metrics", file_name,
-            {"enabled", "annulus_set", "leaflet_set", "regions", "roa_resolution_mm",
-             "atrial_direction", "contact_pressure_threshold_kpa", "percentile", "area_weighted"}),
+        TomlTableReader(*table, "metrics", file_name,
+                        {"enabled", "annulus_set", "leaflet_set", "regions", "roa_resolution_mm",
+                         "atrial_direction", "contact_pressure_threshold_kpa", "percentile",
+                         "area_weighted", "coaptation_anterior", "coaptation_posterior",
+                         "coaptation_line_set", "coaptation_spacing_mm"}),
         scenario.metrics);
 
   if (const toml::table* table = root.table("output")) {

@@ -39,6 +39,17 @@ nlohmann::json regional_json(const RegionalSummary& summary) {
   return out;
 }
 
+/// The coaptation gap's summary, or null when the metrics did not compute it.
+nlohmann::json coaptation_json(const ClinicalMetrics& metrics) {
+  const CoaptationGapProfile& gap = metrics.coaptation_gap;
+  if (gap.cuts.empty()) return nullptr;
+  double widest = 0.0;
+  for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
+  return {{"area_cm2", gap.area_cm2},  {"open_length_mm", gap.open_length},
+          {"widest_mm", widest},       {"cuts", gap.cuts.size()},
+          {"spacing_mm", gap.spacing}, {"seconds", metrics.coaptation_seconds}};
+}
+
 }  // namespace
 
 nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& spec,
@@ -72,6 +83,7 @@ nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& s
             {"seconds", metrics.statistics_seconds}}},
           {"crossing_shell_pairs",
            {{"count", metrics.crossings.size()}, {"seconds", metrics.crossings_seconds}}},
+          {"coaptation_gap", coaptation_json(metrics)},
           {"e1_p95", number_or_null(metrics.e1_p95)},
           {"s1_p95_kpa", number_or_null(metrics.s1_p95_kpa)}};
 }
@@ -136,6 +148,9 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
     summary["s1_p95_kpa"] = final_metrics ? json(final_metrics->s1_p95_kpa) : json(nullptr);
     summary["crossing_shell_pairs"] =
         final_metrics ? json(final_metrics->crossings.size()) : json(nullptr);
+    summary["coaptation_gap_cm2"] = final_metrics && !final_metrics->coaptation_gap.cuts.empty()
+                                        ? json(final_metrics->coaptation_gap.area_cm2)
+                                        : json(nullptr);
     json per_state = json::array();
     for (size_t k = 0; k < result.metrics.size(); ++k)
       per_state.push_back(metrics_json(result.metrics[k], scenario.metrics,

@@ -66,6 +66,15 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
   start = std::chrono::steady_clock::now();
   metrics.crossings = shell_intersections(mesh, x, options.leaflet_shells);
   metrics.crossings_seconds = seconds_since(start);
+
+  if (options.coaptation.enabled()) {
+    start = std::chrono::steady_clock::now();
+    const CoaptationGapOptions& c = options.coaptation;
+    metrics.coaptation_gap =
+        coaptation_gap_profile(mesh, x, c.side_a, c.side_b, node_position(x, c.start_node),
+                               node_position(x, c.end_node), options.thickness, c.spacing);
+    metrics.coaptation_seconds = seconds_since(start);
+  }
   return metrics;
 }
 

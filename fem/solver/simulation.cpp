@@ -102,6 +102,26 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
     for (size_t i = 0; i < scenario.metrics.regions.size(); ++i)
       require_set(mesh.shell_sets, scenario.metrics.regions[i],
                   "metrics.regions[" + std::to_string(i) + "]", "shell set");
+    const MetricsSpec& m = scenario.metrics;
+    const bool any = !m.coaptation_anterior.empty() || !m.coaptation_posterior.empty() ||
+                     !m.coaptation_line_set.empty();
+    if (any) {
+      if (m.coaptation_anterior.empty() || m.coaptation_posterior.empty() ||
+          m.coaptation_line_set.empty())
+        throw ConfigError("metrics.coaptation_line_set",
+                          "the coaptation gap needs coaptation_anterior, coaptation_posterior "
+                          "and coaptation_line_set");
+      for (size_t i = 0; i < m.coaptation_anterior.size(); ++i)
+        require_set(mesh.shell_sets, m.coaptation_anterior[i],
+                    "metrics.coaptation_anterior[" + std::to_string(i) + "]", "shell set");
+      for (size_t i = 0; i < m.coaptation_posterior.size(); ++i)
+        require_set(mesh.shell_sets, m.coaptation_posterior[i],
+                    "metrics.coaptation_posterior[" + std::to_string(i) + "]", "shell set");
+      require_set(mesh.node_sets, m.coaptation_line_set, "metrics.coaptation_line_set", "node set");
+      if (mesh.node_sets.at(m.coaptation_line_set).size() != 2)
+        throw ConfigError("metrics.coaptation_line_set",
+                          "needs exactly 2 nodes (the line's ends, e.g. the commissures)");
+    }
   }
   if (scenario.contact.enabled) {
     if (mesh.shells.empty()) throw ConfigError("contact", "the mesh has no shell elements");
@@ -133,6 +153,16 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
   options.contact.pressure_threshold = 1e-3 * spec.contact_pressure_threshold_kpa;  // kPa -> MPa
   options.statistics.percentile = spec.percentile;
   options.statistics.area_weighted = spec.area_weighted;
+  if (!spec.coaptation_line_set.empty()) {
+    for (const std::string& set : spec.coaptation_anterior)
+      for (int e : mesh.shell_sets.at(set)) options.coaptation.side_a.push_back(e);
+    for (const std::string& set : spec.coaptation_posterior)
+      for (int e : mesh.shell_sets.at(set)) options.coaptation.side_b.push_back(e);
+    const std::vector<int>& ends = mesh.node_sets.at(spec.coaptation_line_set);
+    options.coaptation.start_node = ends.at(0);
+    options.coaptation.end_node = ends.at(1);
+    options.coaptation.spacing = spec.coaptation_spacing;
+  }
   return options;
 }
 

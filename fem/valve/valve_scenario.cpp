@@ -88,6 +88,17 @@ Scenario complete_valve_scenario(Scenario scenario, const ValveModel& valve) {
     const Vec3 z = valve.landmarks.frame.z_axis();
     atrial = {z.x(), z.y(), z.z()};
   }
+  MetricsSpec& metrics = scenario.metrics;
+  if (metrics.coaptation_anterior.empty() && metrics.coaptation_posterior.empty() &&
+      metrics.coaptation_line_set.empty() && mesh.shell_sets.count("anterior") &&
+      mesh.shell_sets.count("posterior") && mesh.node_sets.count("commissures") &&
+      mesh.node_sets.at("commissures").size() == 2) {
+    metrics.coaptation_anterior = {"anterior"};
+    metrics.coaptation_posterior = {"posterior"};
+    if (mesh.shell_sets.count("commissural"))
+      metrics.coaptation_posterior.emplace_back("commissural");
+    metrics.coaptation_line_set = "commissures";
+  }
   if (scenario.metrics.regions.empty())
     for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3", "commissural_anterolateral",
                                "commissural_posteromedial", "anterior", "posterior"})

@@ -440,6 +440,31 @@ TEST_F(ResultWriterTest, SummaryCarriesCrossingsSeedCellsAndRegionalContactArea)
   EXPECT_TRUE(summary["metrics"][0]["contact_area"]["regions_cm2"].empty());
 }
 
+TEST_F(ResultWriterTest, SummaryCarriesTheCoaptationGapWhenComputed) {
+  scenario_.metrics.enabled = true;
+  ClinicalMetrics metrics;
+  metrics.coaptation_gap.cuts.resize(3);
+  metrics.coaptation_gap.cuts[1].gap = 2.5;
+  metrics.coaptation_gap.cuts[2].gap = 1.0;
+  metrics.coaptation_gap.spacing = 0.5;
+  metrics.coaptation_gap.area_cm2 = 0.0175;
+  metrics.coaptation_gap.open_length = 1.0;
+  metrics.coaptation_seconds = 0.25;
+  result_.metrics = {ClinicalMetrics{}, metrics};
+  const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
+  EXPECT_DOUBLE_EQ(summary["coaptation_gap_cm2"].get<double>(), 0.0175);  // the final state's
+  const nlohmann::json& gap = summary["metrics"][1]["coaptation_gap"];
+  EXPECT_DOUBLE_EQ(gap["area_cm2"].get<double>(), 0.0175);
+  EXPECT_DOUBLE_EQ(gap["open_length_mm"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(gap["widest_mm"].get<double>(), 2.5);
+  EXPECT_EQ(gap["cuts"], 3);
+  EXPECT_DOUBLE_EQ(gap["spacing_mm"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(gap["seconds"].get<double>(), 0.25);
+  EXPECT_TRUE(summary["metrics"][0]["coaptation_gap"].is_null());  // not computed there
+  result_.metrics = {metrics, ClinicalMetrics{}};
+  EXPECT_TRUE(make_summary(scenario_, mesh_, result_)["coaptation_gap_cm2"].is_null());
+}
+
 TEST_F(ResultWriterTest, SummaryUsesTheReportedSetsOnly) {
   scenario_.report_node_sets = {"annulus"};
   const nlohmann::json summary = make_summary(scenario_, mesh_, result_);

@@ -212,6 +212,8 @@ TEST(ScenarioReader, ValveTablesAndAValveFile) {
       "valve = \"builtin:dilated\"\n[generator]\nmesh_size = 0.8\ndilation_percent = 25\n"
       "circumferential_divisions = 96\n[annulus]\nsupport = \"compliant\"\nstiffness = 0.15\n"
       "[metrics]\npercentile = 90\nregions = [\"A2\", \"P2\"]\natrial_direction = [0, 0, -2]\n"
+      "coaptation_anterior = [\"A2\"]\ncoaptation_posterior = [\"P1\", \"P2\"]\n"
+      "coaptation_line_set = \"ends\"\ncoaptation_spacing_mm = 0.25\n"
       "[contact]\nenabled = false\n",
       "scenario.toml");
   ASSERT_TRUE(s.valve.has_value());
@@ -223,6 +225,10 @@ TEST(ScenarioReader, ValveTablesAndAValveFile) {
   EXPECT_DOUBLE_EQ(s.metrics.percentile, 90.0);
   EXPECT_EQ(s.metrics.regions, (std::vector<std::string>{"A2", "P2"}));
   EXPECT_EQ(s.metrics.atrial_direction, (std::array<double, 3>{0.0, 0.0, -2.0}));
+  EXPECT_EQ(s.metrics.coaptation_anterior, (std::vector<std::string>{"A2"}));
+  EXPECT_EQ(s.metrics.coaptation_posterior, (std::vector<std::string>{"P1", "P2"}));
+  EXPECT_EQ(s.metrics.coaptation_line_set, "ends");
+  EXPECT_DOUBLE_EQ(s.metrics.coaptation_spacing, 0.25);
   EXPECT_FALSE(s.contact.enabled);
 
   const Scenario file = parse_scenario(
@@ -372,6 +378,8 @@ INSTANTIATE_TEST_SUITE_P(
                     "support = \"compliant\""},
         BadScenario{"PercentileOutOfRange", "[metrics]\npercentile = 101\n", "metrics.percentile",
                     "in [0, 100]"},
+        BadScenario{"CoaptationSpacingZero", "[metrics]\ncoaptation_spacing_mm = 0\n",
+                    "metrics.coaptation_spacing_mm", "> 0"},
         BadScenario{"AtrialDirectionOfTwoNumbers", "[metrics]\natrial_direction = [0, 1]\n",
                     "metrics.atrial_direction", "expected 3 numbers"},
         BadScenario{"AtrialDirectionZero", "[metrics]\natrial_direction = [0, 0, 0]\n",

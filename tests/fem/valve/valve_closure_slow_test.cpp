@@ -17,7 +17,6 @@
 #include <filesystem>
 
 #include "fem/io/scenario_reader.hpp"
-#include "fem/metrics/coaptation_gap.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/model_problem.hpp"
 #include "fem/solver/simulation.hpp"
@@ -65,23 +64,6 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
   return highest;
 }
 
-/// The coaptation gap on cuts 0.1 mm apart across the commissural line, A1-A3 against
-/// P1-P3 and the commissural leaflets [cm^2].
-double coaptation_gap_cm2(const Closure& c, const VectorXd& x) {
-  const Mesh& mesh = c.valve.mesh;
-  std::vector<int> anterior, posterior;
-  for (const char* set : {"A1", "A2", "A3"})
-    for (int e : mesh.shell_sets.at(set)) anterior.push_back(e);
-  for (const char* set :
-       {"P1", "P2", "P3", "commissural_anterolateral", "commissural_posteromedial"})
-    for (int e : mesh.shell_sets.at(set)) posterior.push_back(e);
-  return coaptation_gap_profile(mesh, x, anterior, posterior,
-                                x.segment<3>(3 * c.valve.landmarks.commissure_anterolateral),
-                                x.segment<3>(3 * c.valve.landmarks.commissure_posteromedial),
-                                c.scenario.thickness, 0.1)
-      .area_cm2;
-}
-
 /// Prints the closed valve's metrics (visible with ctest --verbose).
 void print_closure(const char* name, const Closure& c) {
   const ClinicalMetrics& m = c.result.metrics.back();
@@ -89,9 +71,9 @@ void print_closure(const char* name, const Closure& c) {
       "%s: ROA %.3f cm^2 (coaptation gap %.3f), CA %.3f cm^2, E1 p95 %.3f, S1 p95 "
       "%.1f kPa, P2 %.2f mm above the annular plane, %d Newton iterations, %zu crossing "
       "shell pairs, %d ROA seed cells\n",
-      name, m.roa.area_cm2, coaptation_gap_cm2(c, c.result.positions.back()), m.contact.area_cm2,
-      m.e1_p95, m.s1_p95_kpa, highest_above_annulus(c, c.result.positions.back(), "P2"),
-      c.result.newton_iterations, m.crossings.size(), m.roa.seed_cells);
+      name, m.roa.area_cm2, m.coaptation_gap.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
+      highest_above_annulus(c, c.result.positions.back(), "P2"), c.result.newton_iterations,
+      m.crossings.size(), m.roa.seed_cells);
   std::printf("  CA by region [cm^2]:");
   for (const auto& [region, area] : m.contact_regions_cm2)
     std::printf(" %s %.4f", region.c_str(), area);
@@ -162,6 +144,10 @@ void expect_round_trip(const Closure& c) {
     EXPECT_NEAR(again.contact.area_cm2, m.contact.area_cm2, 0.01 * m.contact.area_cm2)
         << extension;
     EXPECT_NEAR(again.s1_p95_kpa, m.s1_p95_kpa, 0.01 * m.s1_p95_kpa) << extension;
+    ASSERT_FALSE(again.coaptation_gap.cuts.empty()) << extension;  // its sets came through
+    EXPECT_NEAR(again.coaptation_gap.area_cm2, m.coaptation_gap.area_cm2,
+                0.01 * m.coaptation_gap.area_cm2)
+        << extension;
   }
   std::filesystem::remove_all(folder);
 }
@@ -180,7 +166,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   // mesh). Severe: above the paper's 0.4 cm^2. The coaptation gap summed over cuts, a
   // lower bound of the anatomic orifice by other means, gives 0.63.
   EXPECT_GT(m.roa.area_cm2, 0.4);
-  EXPECT_NEAR(m.roa.area_cm2 / coaptation_gap_cm2(c, x), 1.0, 0.2);
+  EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.2);
   EXPECT_GE(m.roa.seed_cells, 20);
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
@@ -219,7 +205,7 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   // A slit along the curved coaptation line (0.69 cm^2; the coaptation gap 0.80: seen
   // from one direction a curved slit shows less than its anatomic area).
   EXPECT_GT(m.roa.area_cm2, 0.2);
-  EXPECT_NEAR(m.roa.area_cm2 / coaptation_gap_cm2(c, c.result.positions.back()), 1.0, 0.2);
+  EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.2);
   expect_wrap_converged_and_regions_add_up(m);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
   EXPECT_EQ(m.crossings.size(), 0u);

@@ -68,6 +68,18 @@ TEST(ValveScenario, TheValveLineAloneGivesTheDefaultClosure) {
   // The ROA is laid from the atrium the valve frame names, not guessed from the leaflets
   // (a closed valve whose leaflets rise above the annular plane fools the guess).
   EXPECT_LT((options.roa.atrial_direction - valve.landmarks.frame.z_axis()).norm(), 1e-15);
+  // The coaptation gap: anterior against posterior and commissural leaflets, commissure to
+  // commissure.
+  EXPECT_EQ(s.metrics.coaptation_anterior, (std::vector<std::string>{"anterior"}));
+  EXPECT_EQ(s.metrics.coaptation_posterior, (std::vector<std::string>{"posterior", "commissural"}));
+  EXPECT_EQ(s.metrics.coaptation_line_set, "commissures");
+  ASSERT_TRUE(options.coaptation.enabled());
+  EXPECT_EQ(options.coaptation.side_a.size() + options.coaptation.side_b.size(),
+            valve.mesh.shells.size());
+  EXPECT_EQ(std::set<int>({options.coaptation.start_node, options.coaptation.end_node}),
+            std::set<int>({valve.landmarks.commissure_anterolateral,
+                           valve.landmarks.commissure_posteromedial}));
+  EXPECT_DOUBLE_EQ(options.coaptation.spacing, 0.1);
 }
 
 TEST(ValveScenario, CompliantAnnulusHangsOnAnchorSprings) {
@@ -140,6 +152,32 @@ TEST(ValveScenario, ValidationRefusesSpringsCountedTwiceAndMissingMetricSets) {
   } catch (const ConfigError& error) {
     EXPECT_EQ(error.key(), "metrics.regions[10]");
   }
+
+  // The coaptation gap's sets: all three or none, existing, and a line of two nodes.
+  auto refused_key = [&](auto&& change) {
+    Scenario s = complete_valve_scenario(given, valve);
+    change(s.metrics);
+    try {
+      validate_scenario(s, valve.mesh);
+    } catch (const ConfigError& error) {
+      return error.key();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused_key([](MetricsSpec& m) { m.coaptation_line_set.clear(); }),
+            "metrics.coaptation_line_set");
+  EXPECT_EQ(refused_key([](MetricsSpec& m) {
+              m.coaptation_posterior = {"P2", "P7"};
+            }),
+            "metrics.coaptation_posterior[1]");
+  EXPECT_EQ(refused_key([](MetricsSpec& m) { m.coaptation_line_set = "annulus"; }),
+            "metrics.coaptation_line_set");  // not 2 nodes
+  EXPECT_EQ(refused_key([](MetricsSpec& m) {
+              m.coaptation_anterior.clear();
+              m.coaptation_posterior.clear();
+              m.coaptation_line_set.clear();
+            }),
+            "accepted");  // off
 }
 
 TEST(ValveScenario, UnknownBuiltinNameListsTheKnownOnes) {
