@@ -18,6 +18,10 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
+/// The 9 edges of a prism with corners 0-2 (bottom) and 3-5 (top).
+constexpr int kPrismEdges[9][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
+                                   {5, 3}, {0, 3}, {1, 4}, {2, 5}};
+
 /// A convex polygon in a cut's (u, v) coordinates, counter-clockwise, with its box.
 struct Section {
   std::vector<Vec2> corners;
@@ -166,8 +170,6 @@ CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
     }
   }
 
-  static constexpr int kEdges[9][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
-                                       {5, 3}, {0, 3}, {1, 4}, {2, 5}};
   for (int k = 0; k < cut_count; ++k) {
     CoaptationCut& cut = profile.cuts[k];
     const Vec3 origin = start + cut.position * e;
@@ -177,7 +179,7 @@ CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
         std::array<double, 6> d;
         for (int i = 0; i < 6; ++i) d[i] = (prism[i] - origin).dot(e);
         std::vector<Vec2> points;
-        for (const auto& edge : kEdges) {
+        for (const auto& edge : kPrismEdges) {
           const double d0 = d[edge[0]], d1 = d[edge[1]];
           if ((d0 > 0.0 && d1 > 0.0) || (d0 < 0.0 && d1 < 0.0)) continue;
           const Vec3 p =

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <unordered_map>
 
@@ -145,7 +144,7 @@ double open_shadow_area(const OrificePatch& patch, const std::vector<int>& cells
 
 /// The region one seed component grows to along one direction.
 struct Growth {
-  std::vector<int> cells;         ///< the seeds, then the cells with phi > 0 reached
+  std::vector<int> cells;         ///< the seeds, then the cells reached (phi > 0 or off-leaflet)
   std::vector<double> fractions;  ///< phi per cell, along the direction
   std::vector<int> touched;       ///< owned cells (earlier regions) next to the growth
   double area = 0.0;              ///< open shadow area along the direction [mm^2]
