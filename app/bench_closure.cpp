@@ -16,7 +16,8 @@
 // (fem/metrics/coaptation_gap.hpp). --roa-variants on also prints the ROA with the metric's
 // own parameters moved (patch h/2 and 2h, shrink step 0.3 and 0.8, 17 rays per cone).
 // --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
-// closure and prints those two for a saved state of the same valve and mesh.
+// closure and prints those two for a saved state of the same valve and mesh (or, with
+// FILE = reference, for the open reference).
 #include <omp.h>
 
 #include <algorithm>
@@ -246,7 +247,8 @@ int main(int argc, char** argv) {
   if (rounds > 0) scenario.solver.max_damped_steps = rounds;
   if (!load_state.empty()) {
     // The metrics' checks on a saved state, without the closure.
-    const VectorXd x = read_state(load_state, valve.mesh.node_count());
+    const VectorXd x = load_state == "reference" ? valve.mesh.reference_positions()
+                                                 : read_state(load_state, valve.mesh.node_count());
     print_coaptation_gap(valve, scenario, x);
     if (roa_variants) print_roa_variants(valve, scenario, x);
     return 0;
