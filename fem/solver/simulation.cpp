@@ -106,11 +106,14 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
     const bool any = !m.coaptation_anterior.empty() || !m.coaptation_posterior.empty() ||
                      !m.coaptation_line_set.empty();
     if (any) {
-      if (m.coaptation_anterior.empty() || m.coaptation_posterior.empty() ||
-          m.coaptation_line_set.empty())
-        throw ConfigError("metrics.coaptation_line_set",
-                          "the coaptation gap needs coaptation_anterior, coaptation_posterior "
-                          "and coaptation_line_set");
+      const char* missing = m.coaptation_anterior.empty()    ? "metrics.coaptation_anterior"
+                            : m.coaptation_posterior.empty() ? "metrics.coaptation_posterior"
+                            : m.coaptation_line_set.empty()  ? "metrics.coaptation_line_set"
+                                                             : nullptr;
+      if (missing)
+        throw ConfigError(missing,
+                          "the coaptation gap needs coaptation_anterior, "
+                          "coaptation_posterior and coaptation_line_set (or none)");
       for (size_t i = 0; i < m.coaptation_anterior.size(); ++i)
         require_set(mesh.shell_sets, m.coaptation_anterior[i],
                     "metrics.coaptation_anterior[" + std::to_string(i) + "]", "shell set");

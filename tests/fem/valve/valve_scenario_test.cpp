@@ -166,6 +166,8 @@ TEST(ValveScenario, ValidationRefusesSpringsCountedTwiceAndMissingMetricSets) {
   };
   EXPECT_EQ(refused_key([](MetricsSpec& m) { m.coaptation_line_set.clear(); }),
             "metrics.coaptation_line_set");
+  EXPECT_EQ(refused_key([](MetricsSpec& m) { m.coaptation_anterior.clear(); }),
+            "metrics.coaptation_anterior");
   EXPECT_EQ(refused_key([](MetricsSpec& m) {
               m.coaptation_posterior = {"P2", "P7"};
             }),
