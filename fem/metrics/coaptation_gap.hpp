@@ -27,7 +27,12 @@
 // short, and a cut that grazes a leaflet at an angle sees it thicker than h. A third piece
 // of leaflet between the two sides (a fold, a chord's tent) is counted with the side it
 // belongs to by its shell and is not an obstacle of its own. A shell on both sides closes
-// every cut through it.
+// every cut through it. The annulus walls are not obstacles: where a leaflet comes closer
+// to the opposite chamber wall than to the other side's leaflet, the narrowest opening
+// runs to that wall and the cut overstates it (in the built-in valves the walls are far).
+// With that proviso the sum is a lower bound of the anatomic orifice area: a surface that
+// spans the orifice meets every cut in a curve that joins the two sides, at least the
+// cut's gap long, and its area is at least the integral of those lengths (coarea).
 #pragma once
 
 #include <vector>
