@@ -2,8 +2,9 @@
 // built-in normal valve, at the default mesh, closes at 100 mmHg (ROA < 0.05 cm^2, CA >
 // 0.5 cm^2); the prolapse and dilated valves converge to a closed equilibrium, the dilated
 // valve leaks (ROA > 0.2 cm^2) and the prolapse leaks severely (ROA > 0.4 cm^2, the
-// paper's threshold), each ROA within 20 % of the coaptation gap summed over cuts, an
-// estimate by another method (fem/metrics/coaptation_gap.hpp);
+// paper's threshold), each ROA within 20 % (the dilated valve's curved slit: 25 %) of the
+// coaptation gap summed over cuts, an estimate by another method
+// (fem/metrics/coaptation_gap.hpp);
 // P2 billows above the annular plane; the normal valve coapts in every segment, A2-P2
 // included, and the prolapse's P2 has lost its coaptation (CA by region, which adds up to
 // CA); no leaflet passes through another or through itself (no pair of leaflet shells
@@ -203,9 +204,10 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   const ClinicalMetrics& m = c.result.metrics.back();
   print_closure("dilated", c);
   // A slit along the curved coaptation line (0.69 cm^2; the coaptation gap 0.80: seen
-  // from one direction a curved slit shows less than its anatomic area).
+  // from one direction a curved slit shows less than its anatomic area; 0.82-0.87 of the
+  // gap over five paths, README "How much the closed state depends on the path").
   EXPECT_GT(m.roa.area_cm2, 0.2);
-  EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.2);
+  EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.25);
   expect_wrap_converged_and_regions_add_up(m);
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
   EXPECT_EQ(m.crossings.size(), 0u);
