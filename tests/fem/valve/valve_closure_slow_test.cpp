@@ -204,8 +204,8 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   const ClinicalMetrics& m = c.result.metrics.back();
   print_closure("dilated", c);
   // A slit along the curved coaptation line (0.69 cm^2; the coaptation gap 0.80: seen
-  // from one direction a curved slit shows less than its anatomic area; 0.82-0.87 of the
-  // gap over five paths, README "How much the closed state depends on the path").
+  // from one direction a curved slit shows less than its anatomic area; the ROA is
+  // 0.66-0.70 over five paths, README "How much the closed state depends on the path").
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.25);
   expect_wrap_converged_and_regions_add_up(m);
