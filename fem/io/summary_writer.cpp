@@ -45,9 +45,15 @@ nlohmann::json coaptation_json(const ClinicalMetrics& metrics) {
   if (gap.cuts.empty()) return nullptr;
   double widest = 0.0;
   for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
-  return {{"area_cm2", gap.area_cm2},  {"open_length_mm", gap.open_length},
-          {"widest_mm", widest},       {"cuts", gap.cuts.size()},
-          {"spacing_mm", gap.spacing}, {"seconds", metrics.coaptation_seconds}};
+  return {
+      {"area_cm2", gap.area_cm2},
+      {"open_length_mm", gap.open_length},
+      {"widest_mm", widest},
+      {"cuts", gap.cuts.size()},
+      {"spacing_mm", gap.spacing},
+      {"billow_mm",
+       {{"anterior", number_or_null(gap.highest_a)}, {"posterior", number_or_null(gap.highest_b)}}},
+      {"seconds", metrics.coaptation_seconds}};
 }
 
 }  // namespace

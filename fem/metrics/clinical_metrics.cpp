@@ -70,9 +70,14 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
   if (options.coaptation.enabled()) {
     start = std::chrono::steady_clock::now();
     const CoaptationGapOptions& c = options.coaptation;
-    metrics.coaptation_gap =
-        coaptation_gap_profile(mesh, x, c.side_a, c.side_b, node_position(x, c.start_node),
-                               node_position(x, c.end_node), options.thickness, c.spacing);
+    std::vector<Vec3> loop;
+    for (int node : options.annulus_loop) loop.push_back(node_position(x, node));
+    const AnnulusFrame plane = annulus_frame(loop);
+    const Vec3 up =
+        c.up.norm() > 0.0 && plane.normal.dot(c.up) < 0.0 ? Vec3(-plane.normal) : plane.normal;
+    metrics.coaptation_gap = coaptation_gap_profile(
+        mesh, x, c.side_a, c.side_b, node_position(x, c.start_node), node_position(x, c.end_node),
+        options.thickness, c.spacing, plane.centroid, up);
     metrics.coaptation_seconds = seconds_since(start);
   }
   return metrics;

@@ -26,6 +26,9 @@ struct CoaptationGapOptions {
   std::vector<int> side_a, side_b;     ///< shells of the two sides (anterior, posterior)
   int start_node = -1, end_node = -1;  ///< the line's ends (e.g. the commissures)
   double spacing = 0.1;                ///< between cuts [mm]
+  /// The billow profile's "up" (the atrial side; zero: the annulus loop's Newell normal);
+  /// heights are above the best-fit plane of the annulus loop at the state.
+  Vec3 up = Vec3::Zero();
   bool enabled() const {
     return !side_a.empty() && !side_b.empty() && start_node >= 0 && end_node >= 0;
   }

@@ -129,7 +129,8 @@ void check_side(const Mesh& mesh, const std::vector<int>& side, const char* key)
 CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
                                             const std::vector<int>& side_a,
                                             const std::vector<int>& side_b, const Vec3& start,
-                                            const Vec3& end, double thickness, double spacing) {
+                                            const Vec3& end, double thickness, double spacing,
+                                            const Vec3& plane_origin, const Vec3& up_direction) {
   const auto clock_start = std::chrono::steady_clock::now();
   check_side(mesh, side_a, "coaptation_gap.side_a");
   check_side(mesh, side_b, "coaptation_gap.side_b");
@@ -138,6 +139,7 @@ CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
   const double length = (end - start).norm();
   if (!(length > 0.0)) throw ConfigError("coaptation_gap.line", "start and end coincide");
   const Vec3 e = (end - start) / length;
+  const Vec3 up = up_direction.norm() > 0.0 ? Vec3(up_direction.normalized()) : Vec3::Zero();
   const Vec3 u = e.unitOrthogonal(), v = e.cross(u);
   const int cut_count = static_cast<int>(std::floor(length / spacing));
 
@@ -187,6 +189,17 @@ CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
                        : Vec3(prism[edge[0]] + d0 / (d0 - d1) * (prism[edge[1]] - prism[edge[0]]));
           points.emplace_back((p - origin).dot(u), (p - origin).dot(v));
         }
+        // The mid-surface's height along `up` where it crosses the cut (billow profile).
+        if (up != Vec3::Zero())
+          for (int i = 0; i < 3; ++i) {
+            const int j = (i + 1) % 3;
+            const double d0 = 0.5 * (d[i] + d[i + 3]), d1 = 0.5 * (d[j] + d[j + 3]);
+            if ((d0 > 0.0 && d1 > 0.0) || (d0 < 0.0 && d1 < 0.0)) continue;
+            const Vec3 m0 = 0.5 * (prism[i] + prism[i + 3]), m1 = 0.5 * (prism[j] + prism[j + 3]);
+            const Vec3 p = d0 == d1 ? m0 : Vec3(m0 + d0 / (d0 - d1) * (m1 - m0));
+            double& highest = side == 0 ? cut.height_a : cut.height_b;
+            highest = std::max(highest, (p - plane_origin).dot(up));
+          }
         Section section;
         section.corners = convex_hull(points);
         if (section.corners.empty()) continue;
@@ -219,6 +232,10 @@ CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
     cut.point_b = origin + best_b.x() * u + best_b.y() * v;
     profile.area_mm2 += best * spacing;
     if (best > 0.0) profile.open_length += spacing;
+  }
+  for (const CoaptationCut& cut : profile.cuts) {
+    profile.highest_a = std::max(profile.highest_a, cut.height_a);
+    profile.highest_b = std::max(profile.highest_b, cut.height_b);
   }
   profile.area_cm2 = profile.area_mm2 / 100.0;
   profile.seconds =

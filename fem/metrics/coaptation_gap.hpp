@@ -18,7 +18,11 @@
 //    0 where any two overlap: in a plane, the throat between two obstacles attached to
 //    opposite walls of the channel is their closest approach, which every path from one
 //    chamber to the other crosses.
-// Area = sum over the cuts of gap x spacing.
+// Area = sum over the cuts of gap x spacing. Given a plane (the annular plane), each cut
+// also records the highest point of each side's mid-surface section above it: the billow
+// profile along the line (a prolapsing P2 rises above the annular plane). The sections
+// run up to the annulus, so on a saddle-shaped annulus a cut's height is at least the
+// annulus' own there: a billow is a height above the annulus' highest point.
 //
 // What it is, and is not. A 2D throat per cut: it sees an opening whose narrowest section
 // lies in the cut plane, whatever its direction in that plane (sideways under a billowing
@@ -35,6 +39,7 @@
 // cut's gap long, and its area is at least the integral of those lengths (coarea).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "fem/core/mesh.hpp"
@@ -49,6 +54,10 @@ struct CoaptationCut {
   bool sides_present = false;   ///< both sides cross this cut (else gap = 0)
   Vec3 point_a = Vec3::Zero();  ///< closest point of side A's section [mm] (when gap > 0)
   Vec3 point_b = Vec3::Zero();  ///< closest point of side B's section [mm]
+  /// Highest point of side A's / B's mid-surface section above the plane (the billow
+  /// profile) [mm]; -inf where the side does not cross the cut or no plane was given.
+  double height_a = -std::numeric_limits<double>::infinity();
+  double height_b = -std::numeric_limits<double>::infinity();
 };
 
 struct CoaptationGapProfile {
@@ -57,17 +66,24 @@ struct CoaptationGapProfile {
   double area_mm2 = 0.0;            ///< sum of gap x spacing [mm^2]
   double area_cm2 = 0.0;            ///< the same [cm^2]
   double open_length = 0.0;         ///< spacing x the number of cuts with gap > 0 [mm]
+  /// The highest height_a / height_b over the cuts (billow above the plane) [mm].
+  double highest_a = -std::numeric_limits<double>::infinity();
+  double highest_b = -std::numeric_limits<double>::infinity();
   double seconds = 0.0;             ///< wall time of the call
 };
 
 /// The profile of the shells `side_a` and `side_b` (indices into mesh.shells) at DOF
 /// vector x [mm] (3 per mesh node first) between the points `start` and `end` [mm], for
-/// leaflet thickness `thickness` and cut spacing `spacing` [mm]. Throws ConfigError
-/// ("coaptation_gap.*") for an out-of-range shell, an empty side, start = end, or
-/// thickness or spacing <= 0.
+/// leaflet thickness `thickness` and cut spacing `spacing` [mm]; with a non-zero
+/// `up_direction` also the sections' heights above the plane through `plane_origin` with
+/// that normal (the annular plane, toward the atrium: the billow profile). Throws
+/// ConfigError ("coaptation_gap.*") for an out-of-range shell, an empty side, start = end,
+/// or thickness or spacing <= 0.
 CoaptationGapProfile coaptation_gap_profile(const Mesh& mesh, const VectorXd& x,
                                             const std::vector<int>& side_a,
                                             const std::vector<int>& side_b, const Vec3& start,
-                                            const Vec3& end, double thickness, double spacing);
+                                            const Vec3& end, double thickness, double spacing,
+                                            const Vec3& plane_origin = Vec3::Zero(),
+                                            const Vec3& up_direction = Vec3::Zero());
 
 }  // namespace valveplan::fem

@@ -165,6 +165,7 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
     options.coaptation.start_node = ends.at(0);
     options.coaptation.end_node = ends.at(1);
     options.coaptation.spacing = spec.coaptation_spacing;
+    options.coaptation.up = options.roa.atrial_direction;
   }
   return options;
 }

@@ -450,6 +450,7 @@ TEST_F(ResultWriterTest, SummaryCarriesTheCoaptationGapWhenComputed) {
   metrics.coaptation_gap.area_cm2 = 0.0175;
   metrics.coaptation_gap.open_length = 1.0;
   metrics.coaptation_seconds = 0.25;
+  metrics.coaptation_gap.highest_b = 6.5;  // P2 billowing; the anterior side never crossed
   result_.metrics = {ClinicalMetrics{}, metrics};
   const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
   EXPECT_DOUBLE_EQ(summary["coaptation_gap_cm2"].get<double>(), 0.0175);  // the final state's
@@ -460,6 +461,8 @@ TEST_F(ResultWriterTest, SummaryCarriesTheCoaptationGapWhenComputed) {
   EXPECT_EQ(gap["cuts"], 3);
   EXPECT_DOUBLE_EQ(gap["spacing_mm"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(gap["seconds"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(gap["billow_mm"]["posterior"].get<double>(), 6.5);
+  EXPECT_TRUE(gap["billow_mm"]["anterior"].is_null());
   EXPECT_TRUE(summary["metrics"][0]["coaptation_gap"].is_null());  // not computed there
   result_.metrics = {metrics, ClinicalMetrics{}};
   EXPECT_TRUE(make_summary(scenario_, mesh_, result_)["coaptation_gap_cm2"].is_null());

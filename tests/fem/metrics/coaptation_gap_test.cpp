@@ -4,7 +4,8 @@
 // from above) leaves delta - h, and none when delta <= h; the ROA's trough leaflets
 // (tests/fem/metrics/orifice_test_meshes.hpp) leave g - h sin(tau), tau the slope of their
 // free-edge cells (the upper corners of the walls lean in), concave and convex; a cut past
-// the leaflets' ends has no sides; a rigid motion of the whole leaves the answer.
+// the leaflets' ends has no sides; a rigid motion of the whole leaves the answer; the
+// sections' heights above a plane (the billow profile) are those of the strips.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -85,6 +86,18 @@ TEST(CoaptationGap, AStripOverAnotherLeavesASidewaysWindow) {
   const CoaptationGapProfile p = profile_of(sides, Vec3(-5, 0, 0), Vec3(5, 0, 0), 0.25);
   ASSERT_EQ(p.cuts.size(), 40u);
   for (const CoaptationCut& cut : p.cuts) EXPECT_NEAR(cut.gap, 1.0 - kThickness, 1e-9);
+  // Without a plane, no heights; with the plane z = -0.5 (up +z), B billows 1.5 above it.
+  EXPECT_TRUE(std::isinf(p.highest_b));
+  const CoaptationGapProfile heights = coaptation_gap_profile(
+      sides.leaflets.mesh, sides.leaflets.mesh.reference_positions(), sides.a, sides.b,
+      Vec3(-5, 0, 0), Vec3(5, 0, 0), kThickness, 0.25, Vec3(0, 0, -0.5), Vec3(0, 0, 2));
+  for (const CoaptationCut& cut : heights.cuts) {
+    EXPECT_NEAR(cut.height_a, 0.5, 1e-9);
+    EXPECT_NEAR(cut.height_b, 1.5, 1e-9);
+  }
+  EXPECT_NEAR(heights.highest_a, 0.5, 1e-9);
+  EXPECT_NEAR(heights.highest_b, 1.5, 1e-9);
+  EXPECT_NEAR(heights.area_mm2, p.area_mm2, 1e-12);  // the plane changes nothing else
   EXPECT_NEAR(p.area_mm2, 10.0 * (1.0 - kThickness), 1e-6);
   // Resting on each other (delta = h) or pressed into each other (delta < h): closed.
   for (const double delta : {kThickness, 0.5 * kThickness}) {

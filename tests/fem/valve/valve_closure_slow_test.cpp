@@ -69,10 +69,12 @@ double highest_above_annulus(const Closure& c, const VectorXd& x, const std::str
 void print_closure(const char* name, const Closure& c) {
   const ClinicalMetrics& m = c.result.metrics.back();
   std::printf(
-      "%s: ROA %.3f cm^2 (coaptation gap %.3f), CA %.3f cm^2, E1 p95 %.3f, S1 p95 "
+      "%s: ROA %.3f cm^2 (coaptation gap %.3f, posterior billow %.2f mm), CA %.3f cm^2, "
+      "E1 p95 %.3f, S1 p95 "
       "%.1f kPa, P2 %.2f mm above the annular plane, %d Newton iterations, %zu crossing "
       "shell pairs, %d ROA seed cells\n",
-      name, m.roa.area_cm2, m.coaptation_gap.area_cm2, m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
+      name, m.roa.area_cm2, m.coaptation_gap.area_cm2, m.coaptation_gap.highest_b,
+      m.contact.area_cm2, m.e1_p95, m.s1_p95_kpa,
       highest_above_annulus(c, c.result.positions.back(), "P2"), c.result.newton_iterations,
       m.crossings.size(), m.roa.seed_cells);
   std::printf("  CA by region [cm^2]:");
@@ -171,6 +173,9 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   EXPECT_GE(m.roa.seed_cells, 20);
   EXPECT_GT(m.contact.area_cm2, 0.0);
   EXPECT_GT(highest_above_annulus(c, x, "P2"), 0.0);  // P2 billows into the atrium
+  // The billow profile along the coaptation line (cuts across it): the posterior leaflet
+  // rises above the annular plane by about the P2 nodes' height.
+  EXPECT_NEAR(m.coaptation_gap.highest_b, highest_above_annulus(c, x, "P2"), 1.0);
   // ... and has lost its coaptation with A2 (the normal valve's P2 has ~0.1 cm^2).
   expect_wrap_converged_and_regions_add_up(m);
   EXPECT_LT(m.contact_regions_cm2.at("P2"), 0.02);
