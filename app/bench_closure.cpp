@@ -36,7 +36,6 @@
 #include "fem/io/vtk_writer.hpp"
 #include "fem/metrics/coaptation_gap.hpp"
 #include "fem/metrics/contact_area_map.hpp"
-#include "fem/metrics/leaflet_surface.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -123,21 +122,11 @@ VectorXd read_state(const std::string& path, int node_count) {
   return x;
 }
 
-/// The coaptation gap on cuts 0.1 mm apart across the commissural line (A1-A3 against
-/// P1-P3 and the commissural leaflets): an orifice estimate independent of the ROA's wrap
-/// and rays (fem/metrics/coaptation_gap.hpp), with the open cuts 1 mm apart in the valve
-/// frame.
-void print_coaptation_gap(const ValveModel& valve, const Scenario& scenario, const VectorXd& x) {
-  std::vector<int> anterior, posterior;
-  for (const char* set : {"A1", "A2", "A3"})
-    for (int e : valve.mesh.shell_sets.at(set)) anterior.push_back(e);
-  for (const char* set :
-       {"P1", "P2", "P3", "commissural_anterolateral", "commissural_posteromedial"})
-    for (int e : valve.mesh.shell_sets.at(set)) posterior.push_back(e);
-  const Vec3 al = x.segment<3>(3 * valve.landmarks.commissure_anterolateral);
-  const Vec3 pm = x.segment<3>(3 * valve.landmarks.commissure_posteromedial);
-  const CoaptationGapProfile gap =
-      coaptation_gap_profile(valve.mesh, x, anterior, posterior, al, pm, scenario.thickness, 0.1);
+/// The metrics' coaptation gap (fem/metrics/coaptation_gap.hpp; for valves the anterior
+/// against the posterior and commissural leaflets, commissure to commissure): an orifice
+/// estimate independent of the ROA's wrap and rays, with the open cuts 1 mm apart in the
+/// valve frame.
+void print_coaptation_gap(const ValveModel& valve, const CoaptationGapProfile& gap) {
   double widest = 0.0;
   for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
   std::printf(
@@ -249,7 +238,8 @@ int main(int argc, char** argv) {
     // The metrics' checks on a saved state, without the closure.
     const VectorXd x = load_state == "reference" ? valve.mesh.reference_positions()
                                                  : read_state(load_state, valve.mesh.node_count());
-    print_coaptation_gap(valve, scenario, x);
+    print_coaptation_gap(valve,
+                         coaptation_gap(valve.mesh, x, metrics_options(scenario, valve.mesh)));
     if (roa_variants) print_roa_variants(valve, scenario, x);
     return 0;
   }
@@ -293,7 +283,7 @@ int main(int argc, char** argv) {
                                         .to_local(x.segment<3>(3 * valve.mesh.shells[e].nodes[k]))
                                         .z());
     std::printf("    highest P2 node %.2f mm above the frame's annular plane\n", highest);
-    print_coaptation_gap(valve, scenario, x);
+    print_coaptation_gap(valve, m.coaptation_gap);
     if (roa_variants) print_roa_variants(valve, scenario, x);
     // Leaflet shells through each other (or themselves): where, by shell set.
     std::printf("    crossing shell pairs: %zu (%.3f s)\n", m.crossings.size(), m.crossings_seconds);

@@ -14,6 +14,20 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+CoaptationGapProfile coaptation_gap(const Mesh& mesh, const VectorXd& x,
+                                    const ClinicalMetricsOptions& options) {
+  const CoaptationGapOptions& c = options.coaptation;
+  VP_CHECK(c.enabled(), "coaptation gap options not set");
+  std::vector<Vec3> loop;
+  for (int node : options.annulus_loop) loop.push_back(node_position(x, node));
+  const AnnulusFrame plane = annulus_frame(loop);
+  const Vec3 up =
+      c.up.norm() > 0.0 && plane.normal.dot(c.up) < 0.0 ? Vec3(-plane.normal) : plane.normal;
+  return coaptation_gap_profile(mesh, x, c.side_a, c.side_b, node_position(x, c.start_node),
+                                node_position(x, c.end_node), options.thickness, c.spacing,
+                                plane.centroid, up);
+}
+
 ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
                                  const std::vector<double>& stress_kpa,
                                  const std::vector<double>& strain, const ContactTerm* contact,
@@ -69,15 +83,7 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
 
   if (options.coaptation.enabled()) {
     start = std::chrono::steady_clock::now();
-    const CoaptationGapOptions& c = options.coaptation;
-    std::vector<Vec3> loop;
-    for (int node : options.annulus_loop) loop.push_back(node_position(x, node));
-    const AnnulusFrame plane = annulus_frame(loop);
-    const Vec3 up =
-        c.up.norm() > 0.0 && plane.normal.dot(c.up) < 0.0 ? Vec3(-plane.normal) : plane.normal;
-    metrics.coaptation_gap = coaptation_gap_profile(
-        mesh, x, c.side_a, c.side_b, node_position(x, c.start_node), node_position(x, c.end_node),
-        options.thickness, c.spacing, plane.centroid, up);
+    metrics.coaptation_gap = coaptation_gap(mesh, x, options);
     metrics.coaptation_seconds = seconds_since(start);
   }
   return metrics;

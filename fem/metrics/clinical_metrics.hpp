@@ -79,4 +79,10 @@ ClinicalMetrics clinical_metrics(const Mesh& mesh, const VectorXd& x,
                                  const std::vector<double>& strain, const ContactTerm* contact,
                                  const ClinicalMetricsOptions& options);
 
+/// The coaptation gap of clinical_metrics() alone (options.coaptation enabled): the cuts
+/// between its two end nodes, heights above the best-fit plane of the annulus loop at x
+/// toward options.coaptation.up (or the loop's Newell normal).
+CoaptationGapProfile coaptation_gap(const Mesh& mesh, const VectorXd& x,
+                                    const ClinicalMetricsOptions& options);
+
 }  // namespace valveplan::fem
