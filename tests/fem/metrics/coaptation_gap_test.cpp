@@ -57,11 +57,17 @@ CoaptationGapProfile profile_of(const Sides& sides, const Vec3& start, const Vec
                                 sides.a, sides.b, start, end, kThickness, spacing);
 }
 
-TEST(CoaptationGap, StripsSideBySideLeaveTheirGapInEveryCut) {
-  // 16 mm long, 1.5 mm apart: 24 mm^2, every cut open by 1.5 mm between the walls.
+/// Two 16 mm strips in z = 0, A over y in [0.75, 6] and B over [-6, -0.75]: 1.5 mm apart.
+Sides strips_side_by_side() {
   Sides sides;
   sides.a = add_strip(&sides.leaflets.mesh, 16.0, 0.75, 6.0, 0.0, 16);
   sides.b = add_strip(&sides.leaflets.mesh, 16.0, -6.0, -0.75, 0.0, 16);
+  return sides;
+}
+
+TEST(CoaptationGap, StripsSideBySideLeaveTheirGapInEveryCut) {
+  // 16 mm long, 1.5 mm apart: 24 mm^2, every cut open by 1.5 mm between the walls.
+  const Sides sides = strips_side_by_side();
   const CoaptationGapProfile p = profile_of(sides, Vec3(-8, 0, 0), Vec3(8, 0, 0));
   ASSERT_EQ(p.cuts.size(), 160u);
   for (const CoaptationCut& cut : p.cuts) {
@@ -138,9 +144,7 @@ TEST(CoaptationGap, TroughsLeaveTheirGapLessTheLeanOfTheirWalls) {
 TEST(CoaptationGap, CutsBeyondTheLeafletsHaveNoSides) {
   // The line runs 4 mm past each end of the 16 mm strips: 40 of 240 cuts on each side
   // find no leaflet, gap 0, and the area is still 16 x 1.5.
-  Sides sides;
-  sides.a = add_strip(&sides.leaflets.mesh, 16.0, 0.75, 6.0, 0.0, 16);
-  sides.b = add_strip(&sides.leaflets.mesh, 16.0, -6.0, -0.75, 0.0, 16);
+  const Sides sides = strips_side_by_side();
   const CoaptationGapProfile p = profile_of(sides, Vec3(-12, 0, 0), Vec3(12, 0, 0));
   ASSERT_EQ(p.cuts.size(), 240u);
   int without = 0;

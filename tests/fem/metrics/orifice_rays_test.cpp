@@ -9,6 +9,8 @@
 
 #include <vector>
 
+#include "tests/fem/metrics/square_annulus_scene.hpp"
+
 namespace valveplan::fem {
 namespace {
 
@@ -21,29 +23,19 @@ void add_square(std::vector<TriangleCorners>* triangles, double x0, double x1, d
   triangles->push_back({Vec3(x0, y0, z), Vec3(x1, y1, z), Vec3(x0, y1, z)});
 }
 
-struct Scene {
-  std::vector<Vec3> loop{Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(10, 10, 0), Vec3(-10, 10, 0)};
+/// The leaflet slab across the annulus, plus a ledge at z = 3 across the wall at x = 10
+/// (a leaflet bulging out of the annulus) when `ledge`.
+std::vector<TriangleCorners> slab(bool ledge) {
   std::vector<TriangleCorners> tissue;
-  TriangleBvh solid{{}};
-  TriangleBvh wall{{}};
-  RayBlockers blockers;
+  add_square(&tissue, -10, 10, -10, 10, 0.5 * kThickness);
+  add_square(&tissue, -10, 10, -10, 10, -0.5 * kThickness);
+  if (ledge) add_square(&tissue, 8, 12, -3, 3, 3.0);
+  return tissue;
+}
 
-  /// The leaflet slab across the annulus, plus a ledge at z = 3 across the wall at x = 10
-  /// (a leaflet bulging out of the annulus) when `ledge`.
-  explicit Scene(bool ledge) {
-    add_square(&tissue, -10, 10, -10, 10, 0.5 * kThickness);
-    add_square(&tissue, -10, 10, -10, 10, -0.5 * kThickness);
-    if (ledge) add_square(&tissue, 8, 12, -3, 3, 3.0);
-    solid = TriangleBvh(tissue);
-    wall = TriangleBvh(annulus_wall(loop, Vec3::UnitZ(), 40.0));
-    blockers.solid = &solid;
-    blockers.wall = &wall;
-    blockers.u = Vec3::UnitZ();
-    blockers.lowest = -5.0;
-    blockers.highest = 5.0;
-    blockers.longest = 40.0;
-    blockers.wall_inset = 0.25 * kThickness;
-  }
+/// The slab (and ledge) in the square annulus.
+struct Scene : test::SquareAnnulusScene {
+  explicit Scene(bool ledge) : SquareAnnulusScene(slab(ledge), kThickness) {}
 };
 
 TEST(OrificeRays, RaysThatLeaveTheSlabUnhitAreClearAndTissueBlocks) {

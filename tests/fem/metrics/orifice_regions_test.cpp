@@ -14,6 +14,8 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/fem/metrics/square_annulus_scene.hpp"
+
 namespace valveplan::fem {
 namespace {
 
@@ -57,26 +59,10 @@ void add_sheet(std::vector<TriangleCorners>* tissue, double x0, double x1, doubl
   }
 }
 
-struct Scene {
-  std::vector<Vec3> loop{Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(10, 10, 0), Vec3(-10, 10, 0)};
-  TriangleBvh solid{{}};
-  TriangleBvh wall{{}};
-  RayBlockers blockers;
-
-  explicit Scene(const std::vector<TriangleCorners>& tissue) {
-    solid = TriangleBvh(tissue);
-    // The walls of the square, standing from z = -20 to 20.
-    std::vector<Vec3> low = loop;
-    for (Vec3& p : low) p.z() = -20.0;
-    wall = TriangleBvh(annulus_wall(low, Vec3::UnitZ(), 40.0));
-    blockers.solid = &solid;
-    blockers.wall = &wall;
-    blockers.u = Vec3::UnitZ();
-    blockers.lowest = -5.0;
-    blockers.highest = 5.0;
-    blockers.longest = 60.0;
-    blockers.wall_inset = 0.25 * kThickness;
-  }
+/// The tissue in the square annulus.
+struct Scene : test::SquareAnnulusScene {
+  explicit Scene(const std::vector<TriangleCorners>& tissue)
+      : SquareAnnulusScene(tissue, kThickness) {}
 };
 
 TEST(OrificeRegions, AFoldedPatchCountsEachLineOfSightOnce) {
