@@ -126,6 +126,38 @@ VectorXd read_state(const std::string& path, int node_count) {
 /// against the posterior and commissural leaflets, commissure to commissure): an orifice
 /// estimate independent of the ROA's wrap and rays, with the open cuts 1 mm apart in the
 /// valve frame.
+// The contact map of each commissural leaflet and two columns either side, one character
+// per shell (rows from the annulus down to the free edge; ' ' none, '.' < 1/3, 'o' < 2/3,
+// '#' more of its area in contact), to see which fold state each commissure took.
+void print_fold_maps(const ValveModel& valve, const ContactAreaResult& map) {
+  const int n = valve.circumferential_divisions, m = valve.radial_divisions;
+  if (n <= 0 || m <= 0) return;
+  for (const char* name : {"commissural_anterolateral", "commissural_posteromedial"}) {
+    const auto found = valve.mesh.shell_sets.find(name);
+    if (found == valve.mesh.shell_sets.end()) continue;
+    std::vector<int> columns;
+    for (const int shell : found->second)
+      if (shell < n) columns.push_back(shell);
+    if (columns.empty()) continue;
+    std::sort(columns.begin(), columns.end());
+    // Columns in order around, across the wrap at s = 0 (the posteromedial one straddles it).
+    int first = columns.front();
+    for (size_t k = 1; k < columns.size(); ++k)
+      if (columns[k] - columns[k - 1] > 1) first = columns[k];
+    const int count = static_cast<int>(columns.size());
+    std::printf("    fold map %s (%d columns, %d rows):\n", name, count, m);
+    for (int j = 0; j < m; ++j) {
+      std::printf("      |");
+      for (int k = -2; k < count + 2; ++k) {
+        const int i = ((first + k) % n + n) % n;
+        const double f = map.element_contact_fraction[j * n + i];
+        std::printf("%c", f <= 0.0 ? ' ' : f < 1.0 / 3.0 ? '.' : f < 2.0 / 3.0 ? 'o' : '#');
+      }
+      std::printf("|\n");
+    }
+  }
+}
+
 void print_coaptation_gap(const ValveModel& valve, const CoaptationGapProfile& gap) {
   double widest = 0.0;
   for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
@@ -180,6 +212,7 @@ int main(int argc, char** argv) {
   bool log = false;
   std::string out, settings, save_state, load_state;
   bool roa_variants = false;
+  bool fold_map = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;
@@ -195,6 +228,7 @@ int main(int argc, char** argv) {
     if (key == "--save-state") save_state = value;
     if (key == "--load-state") load_state = value;
     if (key == "--roa-variants") roa_variants = value == "on";
+    if (key == "--fold-map") fold_map = value == "on";
   }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
@@ -329,6 +363,7 @@ int main(int argc, char** argv) {
       std::printf("    active pairs by reference distance (<1, 1-1.5, 1.5-2, 2-3, 3-5, >5 mm):");
       for (const auto& [bin, count] : by_distance) std::printf(" [%d] %d", bin, count);
       std::printf("\n");
+      if (fold_map) print_fold_maps(valve, contact_area_map(valve.mesh, *build.contact, x));
     }
   }
   if (!out.empty()) {
