@@ -96,6 +96,16 @@ Asymmetry measure_asymmetry(const SparseMatrix& input) {
 // the elimination tree, column counts and supernodes.
 class SupernodalCholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper> {
  public:
+  SupernodalCholesky() = default;
+  SupernodalCholesky(const SupernodalCholesky&) = delete;
+  SupernodalCholesky& operator=(const SupernodalCholesky&) = delete;
+  ~SupernodalCholesky() { free_spare(); }
+
+  // analyzePattern() with the spare factor of factorize_permuted() following it.
+  void analyze(const SparseMatrix& matrix) {
+    analyzePattern(matrix);
+    copy_spare();
+  }
   // The analysis of analyzePattern() with CHOLMOD's ordering step replaced by `permutation`
   // (size n). CHOLMOD postorders it; permutation() then returns the postordered one.
   void analyze_with_permutation(const SparseMatrix& matrix, std::vector<int>* permutation) {
@@ -117,6 +127,7 @@ class SupernodalCholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eige
     m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
     m_analysisIsOk = m_cholmodFactor != nullptr;
     m_factorizationIsOk = false;
+    copy_spare();
   }
   // The fill-reducing permutation of the current symbolic factor (empty before any).
   std::vector<int> permutation() const {
@@ -126,6 +137,59 @@ class SupernodalCholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eige
   }
   // Flop count of the numeric factorization the current analysis predicts.
   double predicted_flops() { return cholmod().fl; }
+
+  // The lower triangle of P A P' (P the analysis' permutation) for factorize_permuted():
+  // what cholmod_factorize forms anew on every call, formed once for all the shifts tried
+  // on one matrix. Requires a successful analysis of A's pattern.
+  struct PermutedLower {
+    cholmod_sparse* matrix = nullptr;
+    cholmod_common* common = nullptr;
+    PermutedLower() = default;
+    PermutedLower(const PermutedLower&) = delete;
+    PermutedLower& operator=(const PermutedLower&) = delete;
+    ~PermutedLower() {
+      if (matrix) cholmod_free_sparse(&matrix, common);
+    }
+  };
+  void permute(const SparseMatrix& matrix, PermutedLower* out) {
+    VP_CHECK(m_cholmodFactor != nullptr, "permute() before an analysis");
+    cholmod_sparse a = Eigen::viewAsCholmod(matrix.selfadjointView<Eigen::Upper>());
+    out->common = &cholmod();
+    // A upper-stored: its (values-)transpose under P is tril(P A P'), as cholmod_factorize
+    // forms it.
+    out->matrix =
+        cholmod_ptranspose(&a, 2, static_cast<int*>(m_cholmodFactor->Perm), nullptr, 0, &cholmod());
+  }
+  // The numeric factorization of P A P' + shift I from its lower triangle (permute()): the
+  // supernodal step of cholmod_factorize alone, into a spare factor of the same analysis.
+  // Positive definite: the spare becomes the factor solve() uses, and true is returned.
+  // Not: false, and the factor held stays as it was, so a search over shifts keeps its best
+  // factorization without computing it again. info() is Success while the factor held is
+  // one of this matrix (forget_factor() at a new matrix).
+  bool factorize_permuted(const PermutedLower& permuted, double shift) {
+    double beta[2] = {shift, 0.0};
+    const bool ran = permuted.matrix != nullptr && spare_ != nullptr &&
+                     cholmod_super_numeric(permuted.matrix, nullptr, beta, spare_, &cholmod()) != 0;
+    if (!ran || spare_->minor != spare_->n) return false;
+    std::swap(spare_, m_cholmodFactor);
+    m_info = Eigen::Success;
+    m_factorizationIsOk = true;
+    return true;
+  }
+  // Marks the factor held as not of the matrix about to be factored.
+  void forget_factor() { m_info = Eigen::NumericalIssue; }
+
+ private:
+  void free_spare() {
+    if (spare_) cholmod_free_factor(&spare_, &cholmod());
+    spare_ = nullptr;
+  }
+  void copy_spare() {
+    free_spare();
+    if (m_cholmodFactor) spare_ = cholmod_copy_factor(m_cholmodFactor, &cholmod());
+  }
+
+  cholmod_factor* spare_ = nullptr;  // symbolic copy, or an attempt's numeric factor
 };
 
 }  // namespace
@@ -179,7 +243,7 @@ struct LinearSolver::Impl {
                cholesky.predicted_flops() <= options.reorder_flops_growth * ordering_flops;
     }
     if (!reused) {
-      cholesky.analyzePattern(a);
+      cholesky.analyze(a);
       ordering = cholesky.permutation();
       ordering_flops = cholesky.predicted_flops();
     }
@@ -332,13 +396,16 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   };
   int failed = -2;         // highest rung known to fail (-2: none)
   int factored = top + 1;  // lowest rung known to factor (top + 1: none)
-  int held = -3;           // the rung the factor holds
+  // Every attempt lies strictly between the highest rung known to fail and the lowest known
+  // to factor, so a success lowers `factored`, and the factor held (the last success) is
+  // always that of `factored`.
+  SupernodalCholesky::PermutedLower permuted;
+  s.cholesky.permute(to_factor, &permuted);
+  s.cholesky.forget_factor();
   auto attempt = [&](int rung) {
-    s.cholesky.setShift(shift_of(rung));
-    s.cholesky.factorize(to_factor);
+    const bool success = s.cholesky.factorize_permuted(permuted, shift_of(rung));
     if (s.timings) ++s.timings->cholesky_attempts;
-    held = rung;
-    (s.cholesky.info() == Eigen::Success ? factored : failed) = rung;
+    (success ? factored : failed) = rung;
   };
   attempt(std::clamp(s.last_rung - 1, -1, top));
   bool stepped_down = false, hinted = false;
@@ -362,7 +429,6 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
     }
     attempt(next);
   }
-  if (factored <= top && held != factored) attempt(factored);  // the lowest that factors
   const bool factors = factored <= top && s.cholesky.info() == Eigen::Success;
   s.shift = factors ? shift_of(factored) : 0.0;
   s.last_rung = factors ? factored : -1;

@@ -195,6 +195,19 @@ TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
   f = solver.factorize(indefinite, true);
   EXPECT_NEAR(f.shift, 1.1, 1e-9);
   EXPECT_EQ(timings.cholesky_attempts, 16);
+  // One that factors a rung lower (9, shift 0.195; mean diagonal 1.95) but not two (8,
+  // 0.0195; lowest eigenvalue -0.046): 9 factors, 8 fails. The search ends on a failure and
+  // keeps the factor of its success, without computing it a third time.
+  const SparseMatrix milder = laplacian(50, -0.05);
+  f = solver.factorize(milder, true);
+  EXPECT_NEAR(f.shift, 0.195, 1e-9);
+  EXPECT_EQ(timings.cholesky_attempts, 18);
+  const VectorXd rhs = random_vector(50, 4);
+  VectorXd held;
+  ASSERT_TRUE(solver.solve(rhs, &held).ok);
+  const Eigen::MatrixXd shifted =
+      Eigen::MatrixXd(milder) + f.shift * Eigen::MatrixXd::Identity(50, 50);
+  EXPECT_LT((shifted * held - rhs).norm(), 1e-10 * rhs.norm());
   // Along any sequence the shift is the lowest rung that factors (every rung tried from the
   // bottom), and the factor the one of a solver without history, here for matrices needing
   // anything from no shift to the top rungs.
