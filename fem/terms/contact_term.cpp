@@ -245,14 +245,26 @@ void ContactTerm::rebuild_candidates(const std::vector<Vec3>& y) {
   const SpatialHash hash(y, radius);
   const int n = static_cast<int>(y.size());
   list.origin = y;
+  // Each pair is found (and its exclusions tested, which are symmetric) once, then listed
+  // under both points; each point's partners in increasing order.
+  std::vector<std::array<int, 2>> pairs;
+  hash.for_each_pair_within(radius, [&](int i, int j, double) {
+    if (passes_exclusions(i, j)) pairs.push_back({i, j});
+  });
   list.begin.assign(n + 1, 0);
-  list.partners.clear();
-  for (int i = 0; i < n; ++i) {
-    hash.for_each_within(y[i], radius, [&](int j, double) {
-      if (passes_exclusions(i, j)) list.partners.push_back(j);
-    });
-    list.begin[i + 1] = static_cast<int>(list.partners.size());
+  for (const auto& [i, j] : pairs) {
+    ++list.begin[i + 1];
+    ++list.begin[j + 1];
   }
+  for (int i = 0; i < n; ++i) list.begin[i + 1] += list.begin[i];
+  list.partners.resize(list.begin[n]);
+  std::vector<int> fill(list.begin.begin(), list.begin.end() - 1);
+  for (const auto& [i, j] : pairs) {
+    list.partners[fill[i]++] = j;
+    list.partners[fill[j]++] = i;
+  }
+  for (int i = 0; i < n; ++i)
+    std::sort(list.partners.begin() + list.begin[i], list.partners.begin() + list.begin[i + 1]);
 }
 
 std::optional<SpatialHash> ContactTerm::hash_unless_listed(const std::vector<Vec3>& y,

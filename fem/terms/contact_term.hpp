@@ -228,7 +228,7 @@ class ContactTerm final : public EnergyTerm {
     std::vector<Vec3> origin;
     double skin = 0.0;
     std::vector<int> begin{0};  ///< partners of point i: partners[begin[i] .. begin[i + 1])
-    std::vector<int> partners;
+    std::vector<int> partners;  ///< each point's in increasing order
     /// Whether every point of y lies within the skin of its origin.
     bool covers(const std::vector<Vec3>& y) const;
   };

@@ -56,10 +56,9 @@ std::size_t SpatialHash::bucket_of(const std::array<std::int64_t, 3>& cell) cons
 
 std::vector<std::array<int, 2>> SpatialHash::pairs_within(double radius) const {
   std::vector<std::array<int, 2>> pairs;
-  for (const Entry& e : entries_)
-    for_each_within(e.position, radius, [&](int j, double) {
-      if (e.index < j) pairs.push_back({e.index, j});
-    });
+  for_each_pair_within(radius, [&](int i, int j, double) {
+    pairs.push_back({std::min(i, j), std::max(i, j)});
+  });
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }

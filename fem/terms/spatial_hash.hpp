@@ -38,6 +38,14 @@ class SpatialHash {
   template <class Visit>
   void for_each_within_any(const Vec3& q, double radius, Visit&& visit) const;
 
+  /// Calls visit(i, j, squared_distance) once for every unordered pair of distinct points
+  /// with |p_i - p_j| < radius <= cell_size (VP_CHECK), in an order fixed by the grid (i
+  /// and j in either order). Half the distance tests of a for_each_within() per point:
+  /// each point meets the later points of its own cell and those of the 13 cells that
+  /// follow its cell in (z, y, x) order among the 26 around it.
+  template <class Visit>
+  void for_each_pair_within(double radius, Visit&& visit) const;
+
   /// Every pair (i, j), i < j, with |p_i - p_j| < radius <= cell_size, sorted
   /// lexicographically.
   std::vector<std::array<int, 2>> pairs_within(double radius) const;
@@ -90,6 +98,39 @@ void SpatialHash::for_each_within_any(const Vec3& q, double radius, Visit&& visi
   for (const Entry& e : entries_) {
     const double squared = (e.position - q).squaredNorm();
     if (squared < radius_squared) visit(e.index, squared);
+  }
+}
+
+template <class Visit>
+void SpatialHash::for_each_pair_within(double radius, Visit&& visit) const {
+  VP_CHECK(radius <= cell_size_, "query radius larger than the cell size");
+  const double radius_squared = radius * radius;
+  const int n = static_cast<int>(entries_.size());
+  for (int a = 0; a < n; ++a) {
+    const Entry& e = entries_[a];
+    const std::int64_t x = e.cell[0], y = e.cell[1], z = e.cell[2];
+    // The own cell: the entries after this one in its bucket (a bucket holds whole cells).
+    const std::size_t own = bucket_of(e.cell);
+    for (int k = a + 1; k < bucket_begin_[own + 1]; ++k) {
+      const Entry& f = entries_[k];
+      if (f.cell[0] != x || f.cell[1] != y || f.cell[2] != z) continue;
+      const double squared = (f.position - e.position).squaredNorm();
+      if (squared < radius_squared) visit(e.index, f.index, squared);
+    }
+    // The 13 neighbours after the own cell in (z, y, x) order: (0, 0, 1), (0, 1, -1..1),
+    // (1, -1..1, -1..1) as (dz, dy, dx).
+    for (int dz = 0; dz <= 1; ++dz)
+      for (int dy = dz == 0 ? 0 : -1; dy <= 1; ++dy)
+        for (int dx = dz == 0 && dy == 0 ? 1 : -1; dx <= 1; ++dx) {
+          const std::int64_t cx = x + dx, cy = y + dy, cz = z + dz;
+          const std::size_t bucket = bucket_of({cx, cy, cz});
+          for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
+            const Entry& f = entries_[k];
+            if (f.cell[0] != cx || f.cell[1] != cy || f.cell[2] != cz) continue;
+            const double squared = (f.position - e.position).squaredNorm();
+            if (squared < radius_squared) visit(e.index, f.index, squared);
+          }
+        }
   }
 }
 
