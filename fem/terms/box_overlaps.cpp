@@ -7,19 +7,36 @@
 namespace valveplan::fem {
 namespace {
 
-bool overlap_yz(const Box& p, const Box& q) {
-  return p.low[1] <= q.high[1] && q.low[1] <= p.high[1] && p.low[2] <= q.high[2] &&
-         q.low[2] <= p.high[2];
-}
+/// Boxes in order of their lower x bound (ties by index), stored contiguously in that
+/// order, so that a sweep reads the boxes it scans one after the other instead of through
+/// an index (a cache miss per candidate).
+struct SortedBoxes {
+  std::vector<int> index;                 ///< the box at each sorted position
+  std::vector<double> low_x, high_x;      ///< x bounds at each sorted position
+  std::vector<std::array<double, 4>> yz;  ///< low y, high y, low z, high z
+};
 
-/// Indices of `boxes` sorted by lower x bound (ties by index).
-std::vector<int> sorted_by_low_x(const std::vector<Box>& boxes) {
-  std::vector<int> order(boxes.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int i, int j) {
+SortedBoxes sorted_by_low_x(const std::vector<Box>& boxes) {
+  SortedBoxes sorted;
+  sorted.index.resize(boxes.size());
+  std::iota(sorted.index.begin(), sorted.index.end(), 0);
+  std::sort(sorted.index.begin(), sorted.index.end(), [&](int i, int j) {
     return boxes[i].low[0] < boxes[j].low[0] || (boxes[i].low[0] == boxes[j].low[0] && i < j);
   });
-  return order;
+  sorted.low_x.reserve(boxes.size());
+  sorted.high_x.reserve(boxes.size());
+  sorted.yz.reserve(boxes.size());
+  for (const int i : sorted.index) {
+    const Box& box = boxes[i];
+    sorted.low_x.push_back(box.low[0]);
+    sorted.high_x.push_back(box.high[0]);
+    sorted.yz.push_back({box.low[1], box.high[1], box.low[2], box.high[2]});
+  }
+  return sorted;
+}
+
+bool overlap_yz(const std::array<double, 4>& p, const std::array<double, 4>& q) {
+  return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3];
 }
 
 // Lexicographic order in O(k + n): a counting sort by first index (stable), then each run
@@ -40,38 +57,34 @@ void sort_pairs(std::vector<std::array<int, 2>>* pairs, std::size_t first_count)
 
 std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a,
                                                   const std::vector<Box>& b) {
-  const std::vector<int> order_a = sorted_by_low_x(a), order_b = sorted_by_low_x(b);
-  std::vector<double> low_a(a.size()), low_b(b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) low_a[k] = a[order_a[k]].low[0];
-  for (std::size_t k = 0; k < b.size(); ++k) low_b[k] = b[order_b[k]].low[0];
+  const SortedBoxes sa = sorted_by_low_x(a), sb = sorted_by_low_x(b);
+  const long na = static_cast<long>(a.size()), nb = static_cast<long>(b.size());
   std::vector<std::array<int, 2>> pairs;
   // Two boxes overlapping in x have either low_b in [low_a, high_a] or low_a in
   // (low_b, high_b]: each pair is found from exactly one side.
-  for (int i : order_a) {
-    const Box& box = a[i];
-    auto k = std::lower_bound(low_b.begin(), low_b.end(), box.low[0]) - low_b.begin();
-    for (; k < static_cast<long>(b.size()) && low_b[k] <= box.high[0]; ++k)
-      if (overlap_yz(box, b[order_b[k]])) pairs.push_back({i, order_b[k]});
+  for (long p = 0; p < na; ++p) {
+    long k = std::lower_bound(sb.low_x.begin(), sb.low_x.end(), sa.low_x[p]) - sb.low_x.begin();
+    for (; k < nb && sb.low_x[k] <= sa.high_x[p]; ++k)
+      if (overlap_yz(sa.yz[p], sb.yz[k])) pairs.push_back({sa.index[p], sb.index[k]});
   }
-  for (int j : order_b) {
-    const Box& box = b[j];
-    auto k = std::upper_bound(low_a.begin(), low_a.end(), box.low[0]) - low_a.begin();
-    for (; k < static_cast<long>(a.size()) && low_a[k] <= box.high[0]; ++k)
-      if (overlap_yz(box, a[order_a[k]])) pairs.push_back({order_a[k], j});
+  for (long q = 0; q < nb; ++q) {
+    long k = std::upper_bound(sa.low_x.begin(), sa.low_x.end(), sb.low_x[q]) - sa.low_x.begin();
+    for (; k < na && sa.low_x[k] <= sb.high_x[q]; ++k)
+      if (overlap_yz(sb.yz[q], sa.yz[k])) pairs.push_back({sa.index[k], sb.index[q]});
   }
   sort_pairs(&pairs, a.size());
   return pairs;
 }
 
 std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a) {
-  const std::vector<int> order = sorted_by_low_x(a);
+  const SortedBoxes sorted = sorted_by_low_x(a);
+  const std::size_t n = a.size();
   std::vector<std::array<int, 2>> pairs;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const Box& box = a[order[k]];
-    for (std::size_t l = k + 1; l < order.size() && a[order[l]].low[0] <= box.high[0]; ++l)
-      if (overlap_yz(box, a[order[l]]))
-        pairs.push_back({std::min(order[k], order[l]), std::max(order[k], order[l])});
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t l = k + 1; l < n && sorted.low_x[l] <= sorted.high_x[k]; ++l)
+      if (overlap_yz(sorted.yz[k], sorted.yz[l]))
+        pairs.push_back({std::min(sorted.index[k], sorted.index[l]),
+                         std::max(sorted.index[k], sorted.index[l])});
   sort_pairs(&pairs, a.size());
   return pairs;
 }
