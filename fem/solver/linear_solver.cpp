@@ -91,6 +91,55 @@ Asymmetry measure_asymmetry(const SparseMatrix& input) {
   return result;
 }
 
+// The upper triangle (diagonal included) of (A + A^T) / 2 for square A, with the values
+// 0.5 * (A(i, j) + A(j, i)) that Eigen's 0.5 * (A + A^T) gives, without forming A^T or the
+// lower half (the factorization reads only the upper one). One pass over A when every
+// strictly lower entry has its mirror above (the tangents: element stencils are
+// structurally symmetric); otherwise the upper triangle of Eigen's sum.
+SparseMatrix upper_symmetric_part(const SparseMatrix& input) {
+  SparseMatrix compressed;
+  if (!input.isCompressed()) compressed = input;
+  const SparseMatrix& a = input.isCompressed() ? input : compressed;
+  const int n = static_cast<int>(a.cols());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
+  std::vector<int> begin(n + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1] && inner[p] <= j; ++p) ++begin[j + 1];
+  for (int j = 0; j < n; ++j) begin[j + 1] += begin[j];
+  SparseMatrix upper(n, n);
+  upper.resizeNonZeros(begin[n]);
+  int* up_outer = upper.outerIndexPtr();
+  int* up_inner = upper.innerIndexPtr();
+  double* up_value = upper.valuePtr();
+  std::copy(begin.begin(), begin.end(), up_outer);
+  for (int j = 0; j < n; ++j) {
+    int q = begin[j];
+    for (int p = outer[j]; p < outer[j + 1] && inner[p] <= j; ++p, ++q) {
+      up_inner[q] = inner[p];
+      up_value[q] = value[p];
+      if (inner[p] == j) up_value[q] += value[p];  // the diagonal is its own mirror
+    }
+  }
+  // Each strictly lower (i, j) adds to (j, i), in column i at row j; j grows along the
+  // pass, so a cursor per column i walks its rows in order.
+  std::vector<int> cursor(begin.begin(), begin.end() - 1);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const int i = inner[p];
+      if (i <= j) continue;
+      int& c = cursor[i];
+      while (c < begin[i + 1] && up_inner[c] < j) ++c;
+      if (c == begin[i + 1] || up_inner[c] != j)
+        return SparseMatrix(
+            (0.5 * (a + SparseMatrix(a.transpose()))).triangularView<Eigen::Upper>());
+      up_value[c++] += value[p];
+    }
+  for (int k = 0; k < begin[n]; ++k) up_value[k] *= 0.5;
+  return upper;
+}
+
 // Eigen's supernodal CHOLMOD Cholesky with one addition: a symbolic analysis with a given
 // fill-reducing permutation, which skips the ordering search (AMD and METIS) and costs only
 // the elimination tree, column counts and supernodes.
@@ -366,7 +415,7 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
     if (measure.largest_difference >
         s.options.asymmetry_tolerance * std::max(measure.largest_entry, 1e-300)) {
       s.symmetric = false;
-      symmetric_part = 0.5 * (matrix + SparseMatrix(matrix.transpose()));
+      symmetric_part = upper_symmetric_part(matrix);
     }
   }
   const SparseMatrix& to_factor = s.symmetric ? matrix : symmetric_part;

@@ -245,6 +245,29 @@ TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
 }
 
+// The preconditioner factors (A + A^T) / 2: both when every entry of A has its mirror
+// (the tangents; one pass over A) and when some do not (a general sum).
+TEST(LinearSolver, NonSymmetricMatrixFactorsItsSymmetricPart) {
+  const int n = 60;
+  const SparseMatrix mirrored = with_skew(laplacian(n, 0.05), 5, 0.3);
+  Triplets one_sided;
+  one_sided.emplace_back(3, 17, 0.2);    // above the diagonal, nothing at (17, 3)
+  one_sided.emplace_back(40, 22, -0.1);  // below, nothing at (22, 40)
+  SparseMatrix extra(n, n);
+  extra.setFromTriplets(one_sided.begin(), one_sided.end());
+  const SparseMatrix unmirrored = mirrored + extra;
+  for (const SparseMatrix* a : {&mirrored, &unmirrored}) {
+    LinearSolver solver;
+    const LinearSolveReport f = solver.factorize(*a, false);
+    ASSERT_TRUE(f.ok);
+    ASSERT_TRUE(f.positive_definite);
+    const VectorXd b = random_vector(n, 5);
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(*a);
+    const Eigen::VectorXd expected = (0.5 * (dense + dense.transpose())).llt().solve(b);
+    EXPECT_LT((solver.solve_symmetric_part(b) - expected).norm(), 1e-12 * expected.norm());
+  }
+}
+
 // The factorization and the solves run serial (CHOLMOD's teams and OpenBLAS on one thread)
 // and hand the caller's OpenMP settings back: the terms' loops after them keep their threads.
 TEST(LinearSolver, RunsSerialAndRestoresTheCallersThreadSettings) {
