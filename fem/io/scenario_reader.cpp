@@ -258,6 +258,7 @@ constexpr GeneratorRealKey generator_reals[] = {
     {"scallop_profile_exponent", &P::scallop_profile_exponent},
     {"opening_angle_degrees", &P::opening_angle_degrees},
     {"mesh_size", &P::mesh_size},
+    {"commissural_refinement", &P::commissural_refinement},
     {"papillary_depth", &P::papillary_depth},
     {"papillary_inset", &P::papillary_inset},
     {"papillary_posterior_offset", &P::papillary_posterior_offset},

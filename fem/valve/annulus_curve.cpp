@@ -38,16 +38,19 @@ double arc_length_between(const std::vector<Vec3>& loop, int first, int last) {
   return length;
 }
 
-std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int last, int count) {
+namespace {
+
+// The points of the loop's arc from loop[first] forward to loop[last] at the arc lengths
+// `targets` from loop[first] (non-decreasing, in [0, the arc's length]), by linear
+// interpolation between the loop's points.
+std::vector<Vec3> points_at_arc_lengths(const std::vector<Vec3>& loop, int first, int last,
+                                        const std::vector<double>& targets) {
   const int n = static_cast<int>(loop.size());
-  VP_CHECK(n >= 2 && count >= 1, "a loop of >= 2 points and count >= 1 expected");
-  const double total = arc_length_between(loop, first, last);
   std::vector<Vec3> points;
-  points.reserve(count);
+  points.reserve(targets.size());
   int segment = first;         // current segment: loop[segment] -> loop[segment + 1]
   double segment_start = 0.0;  // arc length at loop[segment]
-  for (int k = 0; k < count; ++k) {
-    const double target = total * k / count;
+  for (const double target : targets) {
     for (;;) {
       const Vec3& a = loop[wrap(segment, n)];
       const Vec3& b = loop[wrap(segment + 1, n)];
@@ -63,6 +66,36 @@ std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int las
     }
   }
   return points;
+}
+
+}  // namespace
+
+std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int last, int count) {
+  return resample_arc_refined_ends(loop, first, last, count, 0.0, 1.0);
+}
+
+std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int first, int last,
+                                            int count, double end_zone, double factor) {
+  const int n = static_cast<int>(loop.size());
+  VP_CHECK(n >= 2 && count >= 1, "a loop of >= 2 points and count >= 1 expected");
+  VP_CHECK(end_zone >= 0.0 && factor >= 1.0, "end_zone >= 0 and factor >= 1 expected");
+  const double total = arc_length_between(loop, first, last);
+  // Points at equal steps of the weighted length w(s) = s + (factor - 1) (the part of
+  // [0, s] in the end zones): the spacing is `factor` times smaller in the zones.
+  const double zone = std::min(end_zone, 0.5 * total);
+  const double middle = total - 2.0 * zone;
+  const double weighted = total + (factor - 1.0) * 2.0 * zone;
+  const int points = factor == 1.0 || zone == 0.0
+                         ? count
+                         : std::max(1, static_cast<int>(std::lround(count * weighted / total)));
+  std::vector<double> targets(points);
+  for (int k = 0; k < points; ++k) {
+    const double w = weighted * k / points;
+    targets[k] = w <= factor * zone            ? w / factor
+                 : w <= factor * zone + middle ? w - (factor - 1.0) * zone
+                                               : total - (weighted - w) / factor;
+  }
+  return points_at_arc_lengths(loop, first, last, targets);
 }
 
 namespace {

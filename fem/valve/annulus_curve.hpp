@@ -33,6 +33,12 @@ double arc_length_between(const std::vector<Vec3>& loop, int first, int last);
 /// loop[first] forward to loop[last] (linear interpolation between the loop's points):
 /// the first is loop[first], loop[last] itself is excluded. count >= 1.
 std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int last, int count);
+/// As resample_arc, but `factor` (>= 1) times denser within `end_zone` [mm] of either end
+/// of the arc (each zone at most half the arc): the spacing is length / count between the
+/// zones and that / factor in them, so the point count is round(count x (length +
+/// (factor - 1) x the zones' length) / length). factor 1 or end_zone 0: resample_arc.
+std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int first, int last,
+                                            int count, double end_zone, double factor);
 
 /// Least-squares plane of the closed loop, each segment weighted by its length (so an
 /// uneven point density does not bias it): centroid and unit normal (the eigenvector of

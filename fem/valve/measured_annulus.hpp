@@ -52,9 +52,12 @@ struct MeasuredAnnulus {
 MeasuredAnnulus orient_measured_annulus(const MeasuredValveSkeleton& skeleton);
 
 /// The loop resampled for meshing: the anterior arc in `anterior_divisions` and the
-/// posterior arc in `posterior_divisions` uniform arc-length segments.
+/// posterior arc in `posterior_divisions` uniform arc-length segments, `factor` times
+/// shorter (and more) within `end_zone` [mm] of the commissures
+/// (resample_arc_refined_ends).
 AnnulusCurve resample_measured_annulus(const MeasuredAnnulus& annulus, int anterior_divisions,
-                                       int posterior_divisions);
+                                       int posterior_divisions, double end_zone = 0.0,
+                                       double factor = 1.0);
 
 /// Two tips (anterolateral, posteromedial) in the valve frame from points given in the
 /// valve frame, by k-means with k = 2. Throws InputError naming `source` when there are

@@ -231,7 +231,9 @@ ValveModel mitral_valve_from_skeleton(const MeasuredValveSkeleton& skeleton,
   const auto [anterior, posterior] =
       split_divisions(arc_length_between(annulus.loop, 0, annulus.anterolateral_commissure),
                       closed_loop_perimeter(annulus.loop), parameters);
-  const AnnulusCurve curve = resample_measured_annulus(annulus, anterior, posterior);
+  const AnnulusCurve curve = resample_measured_annulus(annulus, anterior, posterior,
+                                                       parameters.commissural_refinement_zone(),
+                                                       parameters.commissural_refinement);
   if (!winds_once_about_axis(curve.points))
     throw InputError(skeleton.annulus_source, 0,
                      "the annulus loop does not wind once about its best-fit axis (it is not "

@@ -74,6 +74,7 @@ void MitralValveParameters::validate() const {
   if (circumferential_divisions != 0 && circumferential_divisions < 24)
     throw ConfigError(key("circumferential_divisions"),
                       "must be 0 (from mesh_size) or >= 24" + got(circumferential_divisions));
+  require_closed("commissural_refinement", commissural_refinement, 1.0, 8.0, "in [1, 8]");
   if (radial_divisions != 0 && radial_divisions < 2)
     throw ConfigError(key("radial_divisions"),
                       "must be 0 (from mesh_size) or >= 2" + got(radial_divisions));

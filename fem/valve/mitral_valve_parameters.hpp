@@ -75,7 +75,26 @@ struct MitralValveParameters {
   /// Target element size [mm], used for the divisions left at 0. Default 1.
   double mesh_size = 1.0;
   /// Elements around the annulus N [-]; 0 = round(perimeter / mesh_size). Minimum 24.
+  /// Counted at the uniform spacing: the commissural zones (below) add their extra columns.
   int circumferential_divisions = 0;
+  /// Circumferential refinement of the commissures [-], in [1, 8]: within
+  /// commissural_refinement_zone() of each commissure along the annulus, the columns are
+  /// this many times closer than elsewhere (the rows are the leaflets' own: the short
+  /// commissural leaflets already have rows 9 / 21 mm apart at the default mesh). Default 1
+  /// (a uniform grid). Each commissural leaflet closes by folding onto itself about a
+  /// radial crease. On the dilated valve, where the folds are all the contact there is, the
+  /// folds' contact area with uniform columns was 22.5, 29.0 and 33.2 mm² at 1.0, 0.75 and
+  /// 0.6 mm (first order in the element size, with a large constant); with columns 3 times
+  /// closer, 41.3 mm² at 1.0 mm and 42.0 mm² at 0.75 mm (README, "Mesh refinement"), at
+  /// 1.4-2x the closure time.
+  double commissural_refinement = 1.0;
+  /// How far the refined columns reach past each commissural leaflet into its neighbours
+  /// [mm] (the zone is commissural_width / 2 + this from the commissure).
+  static constexpr double commissural_refinement_margin = 1.5;
+  /// Half-length of each commissure's refined zone along the annulus [mm].
+  double commissural_refinement_zone() const {
+    return 0.5 * commissural_width + commissural_refinement_margin;
+  }
   /// Elements from the annulus to the free edge M [-]; 0 = ceil(tallest leaflet height /
   /// mesh_size). Minimum 2.
   int radial_divisions = 0;

@@ -35,10 +35,13 @@ AnnulusCurve saddle_annulus(const MitralValveParameters& parameters, int anterio
   constexpr int samples = 4096;
   const std::vector<Vec3> dense = saddle_annulus_polyline(parameters, samples);
   AnnulusCurve curve;
-  curve.points = resample_arc(dense, 0, samples / 2, anterior_divisions);
-  const std::vector<Vec3> posterior = resample_arc(dense, samples / 2, 0, posterior_divisions);
+  const double zone = parameters.commissural_refinement_zone();
+  const double factor = parameters.commissural_refinement;
+  curve.points = resample_arc_refined_ends(dense, 0, samples / 2, anterior_divisions, zone, factor);
+  curve.anterolateral_commissure = static_cast<int>(curve.points.size());
+  const std::vector<Vec3> posterior =
+      resample_arc_refined_ends(dense, samples / 2, 0, posterior_divisions, zone, factor);
   curve.points.insert(curve.points.end(), posterior.begin(), posterior.end());
-  curve.anterolateral_commissure = anterior_divisions;
   return curve;
 }
 

@@ -34,7 +34,9 @@ std::vector<Vec3> saddle_annulus_polyline(const MitralValveParameters& parameter
 
 /// The curve as an AnnulusCurve: the anterior arc (posteromedial to anterolateral
 /// commissure) in `anterior_divisions` segments and the posterior arc in
-/// `posterior_divisions` segments, each of uniform arc length [mm].
+/// `posterior_divisions` segments, of uniform arc length [mm] except within
+/// parameters.commissural_refinement_zone() of the commissures, where they are
+/// commissural_refinement times shorter (resample_arc_refined_ends; more segments).
 AnnulusCurve saddle_annulus(const MitralValveParameters& parameters, int anterior_divisions,
                             int posterior_divisions);
 

@@ -108,6 +108,22 @@ TEST_F(MeasuredValveTest, AnnulusNodesLieOnTheMeasuredLoop) {
   EXPECT_NEAR(perimeter, 120.5, 0.3);
 }
 
+// A measured annulus is refined at its commissures as the parametric one is, and its nodes
+// still lie on the measured loop.
+TEST_F(MeasuredValveTest, CommissuralRefinementAddsColumnsOnTheMeasuredLoop) {
+  MitralValveParameters parameters;
+  parameters.commissural_refinement = 3.0;
+  const ValveModel refined = mitral_valve_from_skeleton(skeleton(), parameters);
+  // Two arcs, each with two 5.5 mm zones at a third of the 1 mm spacing.
+  EXPECT_NEAR(refined.circumferential_divisions, valve().circumferential_divisions + 44, 1);
+  for (const int node : refined.landmarks.annulus_loop)
+    EXPECT_LT(distance_to_loop(refined.mesh.nodes[node], skeleton().annulus), 1e-9);
+  for (const ShellElement& e : refined.mesh.shells) {
+    EXPECT_GT(test::shell_area(refined.mesh, e), 0.03);
+    EXPECT_TRUE(test::quad_unfolded(refined.mesh, e));
+  }
+}
+
 TEST_F(MeasuredValveTest, ProducesAValidValve) {
   const Mesh& mesh = valve().mesh;
   const test::SurfaceTopology topology = test::surface_topology(mesh);

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "fem/core/check.hpp"
+#include "fem/valve/leaflet_layout.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
 #include "tests/support/sine_arch_valve.hpp"
 
@@ -412,7 +413,62 @@ TEST(MitralValveGenerator, MarginalChordsDoNotChangeWithTheMesh) {
   }
 }
 
-
+// commissural_refinement: columns f times closer within the zone around each commissure,
+// the mesh size elsewhere, and the valve as valid as the uniform one.
+TEST(MitralValveGenerator, CommissuralRefinementTightensTheColumnsAroundTheCommissures) {
+  const ValveModel uniform = builtin_valve("builtin:normal", {});
+  MitralValveParameters parameters;
+  parameters.commissural_refinement = 3.0;
+  const ValveModel refined = builtin_valve("builtin:normal", parameters);
+  const double zone = parameters.commissural_refinement_zone();  // 4 + 1.5 mm
+  EXPECT_DOUBLE_EQ(zone, 5.5);
+  // Each arc (anterior, posterior) gains (3 - 1) x 2 zones of 5.5 mm at 1 mm spacing.
+  EXPECT_NEAR(refined.circumferential_divisions, uniform.circumferential_divisions + 44, 1);
+  EXPECT_EQ(refined.radial_divisions, uniform.radial_divisions);
+  const std::vector<int>& loop = refined.landmarks.annulus_loop;
+  const int n = static_cast<int>(loop.size());
+  ASSERT_EQ(n, refined.circumferential_divisions);
+  // Spacing along the annulus by distance (along the loop) from the nearer commissure.
+  std::vector<double> arc(n + 1, 0.0);
+  for (int i = 0; i < n; ++i)
+    arc[i + 1] =
+        arc[i] + (refined.mesh.nodes[loop[(i + 1) % n]] - refined.mesh.nodes[loop[i]]).norm();
+  std::vector<double> commissures;
+  for (int i = 0; i < n; ++i)
+    if (loop[i] == refined.landmarks.commissure_anterolateral ||
+        loop[i] == refined.landmarks.commissure_posteromedial)
+      commissures.push_back(arc[i]);
+  ASSERT_EQ(commissures.size(), 2u);
+  int inside = 0, outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const double middle = 0.5 * (arc[i] + arc[i + 1]), spacing = arc[i + 1] - arc[i];
+    double from_commissure = std::numeric_limits<double>::infinity();
+    for (const double c : commissures)
+      for (const double shift : {-arc[n], 0.0, arc[n]})
+        from_commissure = std::min(from_commissure, std::abs(middle - c - shift));
+    if (from_commissure < zone - 0.5) {
+      EXPECT_NEAR(spacing, 1.0 / 3.0, 0.05) << i;
+      ++inside;
+    } else if (from_commissure > zone + 0.5) {
+      EXPECT_NEAR(spacing, 1.0, 0.05) << i;
+      ++outside;
+    }
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(outside, 60);
+  // Still one oriented sheet of unfolded quads, every region present, the same chords.
+  const test::SurfaceTopology topology = test::surface_topology(refined.mesh);
+  EXPECT_EQ(topology.non_manifold_edges, 0);
+  EXPECT_EQ(topology.inconsistent_edges, 0);
+  EXPECT_EQ(topology.boundary_loops.size(), 2u);
+  for (const ShellElement& e : refined.mesh.shells) {
+    EXPECT_GT(test::shell_area(refined.mesh, e), 0.03);
+    EXPECT_TRUE(test::quad_unfolded(refined.mesh, e));
+  }
+  for (const LeafletRegion region : all_leaflet_regions())
+    EXPECT_FALSE(refined.mesh.shell_sets.at(std::string(region_name(region))).empty());
+  EXPECT_EQ(refined.mesh.springs.size(), uniform.mesh.springs.size());
+}
 
 TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   auto key_of = [](const MitralValveParameters& parameters) -> std::string {
@@ -432,6 +488,9 @@ TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   parameters = {};
   parameters.circumferential_divisions = 10;
   EXPECT_EQ(key_of(parameters), "generator.circumferential_divisions");
+  parameters = {};
+  parameters.commissural_refinement = 0.5;
+  EXPECT_EQ(key_of(parameters), "generator.commissural_refinement");
   parameters = {};
   parameters.commissural_width = 30.0;
   EXPECT_EQ(key_of(parameters), "generator.commissural_width");
