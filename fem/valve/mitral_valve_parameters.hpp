@@ -80,14 +80,18 @@ struct MitralValveParameters {
   /// Circumferential refinement of the commissures [-], in [1, 8]: within
   /// commissural_refinement_zone() of each commissure along the annulus, the columns are
   /// this many times closer than elsewhere (the rows are the leaflets' own: the short
-  /// commissural leaflets already have rows 9 / 21 mm apart at the default mesh). Default 1
-  /// (a uniform grid). Each commissural leaflet closes by folding onto itself about a
-  /// radial crease. On the dilated valve, where the folds are all the contact there is, the
+  /// commissural leaflets already have rows 9 / 21 mm apart at the default mesh); 1 = a
+  /// uniform grid. Default 3. Each commissural leaflet closes by folding onto itself about
+  /// a radial crease. On the dilated valve, where the folds are all the contact there is, the
   /// folds' contact area with uniform columns was 22.5, 29.0 and 33.2 mm² at 1.0, 0.75 and
   /// 0.6 mm (first order in the element size, with a large constant); with columns 3 times
   /// closer, 41.3 mm² at 1.0 mm and 42.0 mm² at 0.75 mm (README, "Mesh refinement"), at
-  /// 1.4-2x the closure time.
-  double commissural_refinement = 1.0;
+  /// 1.4-2x the closure time. With 3, the CA and S1 p95 of the three built-in valves and the
+  /// ROA of the two leaking ones change by less than 7 % from 1.0 to 0.75 mm (the normal
+  /// valve's ROA, 0.044 and 0.033 cm², is its clefts' near-zero opening); with 1, the
+  /// dilated CA changed by +23-26 %, and the normal and prolapse CA were 10-12 % under the
+  /// refined ones.
+  double commissural_refinement = 3.0;
   /// How far the refined columns reach past each commissural leaflet into its neighbours
   /// [mm] (the zone is commissural_width / 2 + this from the commissure).
   static constexpr double commissural_refinement_margin = 1.5;

@@ -98,7 +98,6 @@ TEST_F(MeasuredValveTest, FrameFromTheLoopAndThePapillaryPoints) {
 
 TEST_F(MeasuredValveTest, AnnulusNodesLieOnTheMeasuredLoop) {
   const auto& loop = valve().landmarks.annulus_loop;
-  EXPECT_EQ(valve().circumferential_divisions, 120);  // round(120.5 mm / 1 mm)
   double perimeter = 0.0;
   for (size_t k = 0; k < loop.size(); ++k) {
     const Vec3 p = valve().mesh.nodes[loop[k]];
@@ -112,10 +111,12 @@ TEST_F(MeasuredValveTest, AnnulusNodesLieOnTheMeasuredLoop) {
 // still lie on the measured loop.
 TEST_F(MeasuredValveTest, CommissuralRefinementAddsColumnsOnTheMeasuredLoop) {
   MitralValveParameters parameters;
-  parameters.commissural_refinement = 3.0;
-  const ValveModel refined = mitral_valve_from_skeleton(skeleton(), parameters);
+  parameters.commissural_refinement = 1.0;
+  const ValveModel uniform = mitral_valve_from_skeleton(skeleton(), parameters);
+  EXPECT_EQ(uniform.circumferential_divisions, 120);  // round(120.5 mm / 1 mm)
+  const ValveModel& refined = valve();                // the default refinement, 3
   // Two arcs, each with two 5.5 mm zones at a third of the 1 mm spacing.
-  EXPECT_NEAR(refined.circumferential_divisions, valve().circumferential_divisions + 44, 1);
+  EXPECT_NEAR(refined.circumferential_divisions, uniform.circumferential_divisions + 44, 1);
   for (const int node : refined.landmarks.annulus_loop)
     EXPECT_LT(distance_to_loop(refined.mesh.nodes[node], skeleton().annulus), 1e-9);
   for (const ShellElement& e : refined.mesh.shells) {

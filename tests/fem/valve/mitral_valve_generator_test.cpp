@@ -143,7 +143,9 @@ TEST_F(NormalValveTest, ElementsHavePositiveAreaAndAtrialNormals) {
     EXPECT_GT(normal.z(), 0.0);                                       // toward the atrium ...
     EXPECT_GT(normal.dot(Vec3(-center.x(), -center.y(), 0.0)), 0.0);  // ... and into the funnel
   }
-  EXPECT_GT(smallest, 0.1);
+  // The smallest at the refined commissures: columns 1/3 mm, rows 7/21 mm at the
+  // indentations (0.11 mm², less where the quads lean).
+  EXPECT_GT(smallest, 0.08);
   EXPECT_NEAR(total, 906.0, 5.0);  // leaflet area [mm^2], 1.2 x the annulus' projected area
 }
 
@@ -368,7 +370,10 @@ TEST_F(NormalValveTest, ClosingLengthensTheMarginalChords) {
 }
 
 TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
-  const ValveModel valve = builtin_valve("builtin:normal", {});
+  // The uniform grid (commissural_refinement 1); the refined one is tested below.
+  MitralValveParameters uniform;
+  uniform.commissural_refinement = 1.0;
+  const ValveModel valve = builtin_valve("builtin:normal", uniform);
   EXPECT_EQ(valve.circumferential_divisions, 100);  // round(99.8 mm / 1 mm)
   EXPECT_EQ(valve.radial_divisions, 21);            // ceil(21 mm / 1 mm)
   EXPECT_EQ(valve.mesh.shells.size(), 2100u);
@@ -378,10 +383,12 @@ TEST(MitralValveGenerator, DefaultResolutionIsAboutOneMillimetre) {
   EXPECT_EQ(valve.leaflet_shell(100, 2), 200);
   MitralValveParameters coarse = sine_arch_parameters();
   coarse.mesh_size = 2.0;
+  coarse.commissural_refinement = 1.0;
   const ValveModel coarse_valve = builtin_valve("builtin:normal", coarse);
   EXPECT_EQ(coarse_valve.circumferential_divisions, 50);
   EXPECT_EQ(coarse_valve.radial_divisions, 10);
   MitralValveParameters fixed;
+  fixed.commissural_refinement = 1.0;
   fixed.circumferential_divisions = 64;
   fixed.radial_divisions = 8;
   const ValveModel fixed_valve = builtin_valve("builtin:normal", fixed);
@@ -416,9 +423,11 @@ TEST(MitralValveGenerator, MarginalChordsDoNotChangeWithTheMesh) {
 // commissural_refinement: columns f times closer within the zone around each commissure,
 // the mesh size elsewhere, and the valve as valid as the uniform one.
 TEST(MitralValveGenerator, CommissuralRefinementTightensTheColumnsAroundTheCommissures) {
-  const ValveModel uniform = builtin_valve("builtin:normal", {});
-  MitralValveParameters parameters;
-  parameters.commissural_refinement = 3.0;
+  MitralValveParameters uniform_parameters;
+  uniform_parameters.commissural_refinement = 1.0;
+  const ValveModel uniform = builtin_valve("builtin:normal", uniform_parameters);
+  const MitralValveParameters parameters;  // the default: 3
+  ASSERT_EQ(parameters.commissural_refinement, 3.0);
   const ValveModel refined = builtin_valve("builtin:normal", parameters);
   const double zone = parameters.commissural_refinement_zone();  // 4 + 1.5 mm
   EXPECT_DOUBLE_EQ(zone, 5.5);
