@@ -59,11 +59,9 @@ struct Asymmetry {
 // ||K - K^T||_max and ||K||_max in one pass over the compressed columns (sorted rows),
 // without forming K^T: each strictly lower entry (i, j) is paired with (j, i) through a
 // cursor per column i that walks that column's strictly upper entries in row order; an entry
-// without a mirror counts against zero.
-Asymmetry measure_asymmetry(const SparseMatrix& input) {
-  SparseMatrix compressed;
-  if (!input.isCompressed()) compressed = input;
-  const SparseMatrix& a = input.isCompressed() ? input : compressed;
+// without a mirror counts against zero. `a` compressed.
+Asymmetry measure_asymmetry(const SparseMatrix& a) {
+  VP_CHECK(a.isCompressed(), "a compressed matrix expected");
   const int n = static_cast<int>(a.cols());
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
@@ -95,11 +93,9 @@ Asymmetry measure_asymmetry(const SparseMatrix& input) {
 // 0.5 * (A(i, j) + A(j, i)) that Eigen's 0.5 * (A + A^T) gives, without forming A^T or the
 // lower half (the factorization reads only the upper one). One pass over A when every
 // strictly lower entry has its mirror above (the tangents: element stencils are
-// structurally symmetric); otherwise the upper triangle of Eigen's sum.
-SparseMatrix upper_symmetric_part(const SparseMatrix& input) {
-  SparseMatrix compressed;
-  if (!input.isCompressed()) compressed = input;
-  const SparseMatrix& a = input.isCompressed() ? input : compressed;
+// structurally symmetric); otherwise the upper triangle of Eigen's sum. `a` compressed.
+SparseMatrix upper_symmetric_part(const SparseMatrix& a) {
+  VP_CHECK(a.isCompressed(), "a compressed matrix expected");
   const int n = static_cast<int>(a.cols());
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
@@ -411,11 +407,15 @@ LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symme
   SparseMatrix symmetric_part;
   s.symmetric = true;
   if (!symmetric_hint) {
-    const Asymmetry measure = measure_asymmetry(matrix);
+    // Both passes read the compressed columns; compress once (assembled tangents are).
+    SparseMatrix compressed;
+    if (!matrix.isCompressed()) compressed = matrix;
+    const SparseMatrix& columns = matrix.isCompressed() ? matrix : compressed;
+    const Asymmetry measure = measure_asymmetry(columns);
     if (measure.largest_difference >
         s.options.asymmetry_tolerance * std::max(measure.largest_entry, 1e-300)) {
       s.symmetric = false;
-      symmetric_part = upper_symmetric_part(matrix);
+      symmetric_part = upper_symmetric_part(columns);
     }
   }
   const SparseMatrix& to_factor = s.symmetric ? matrix : symmetric_part;
