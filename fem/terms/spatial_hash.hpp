@@ -7,6 +7,7 @@
 // moves); read-only afterwards and safe to query from many threads.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -62,6 +63,11 @@ class SpatialHash {
   template <class Visit>
   void visit_box(const Vec3& q, double radius, const std::array<std::int64_t, 3>& low,
                  const std::array<std::int64_t, 3>& high, Visit& visit) const;
+  /// Calls visit(entry, squared_distance) for the entries of `cell` at positions >= from in
+  /// its bucket that lie strictly within sqrt(radius_squared) of q.
+  template <class Visit>
+  void visit_cell(const std::array<std::int64_t, 3>& cell, int from, const Vec3& q,
+                  double radius_squared, Visit&& visit) const;
   std::size_t bucket_of(const std::array<std::int64_t, 3>& cell) const;
 
   double cell_size_;
@@ -102,35 +108,36 @@ void SpatialHash::for_each_within_any(const Vec3& q, double radius, Visit&& visi
 }
 
 template <class Visit>
+void SpatialHash::visit_cell(const std::array<std::int64_t, 3>& cell, int from, const Vec3& q,
+                             double radius_squared, Visit&& visit) const {
+  const std::size_t bucket = bucket_of(cell);
+  for (int k = std::max(from, bucket_begin_[bucket]); k < bucket_begin_[bucket + 1]; ++k) {
+    const Entry& e = entries_[k];
+    // Other cells that share the bucket are skipped, so each point is seen once.
+    // (Element-wise: std::array's operator!= is a memcmp call, ~10 % of a closure.)
+    if (e.cell[0] != cell[0] || e.cell[1] != cell[1] || e.cell[2] != cell[2]) continue;
+    const double squared = (e.position - q).squaredNorm();
+    if (squared < radius_squared) visit(e, squared);
+  }
+}
+
+template <class Visit>
 void SpatialHash::for_each_pair_within(double radius, Visit&& visit) const {
   VP_CHECK(radius <= cell_size_, "query radius larger than the cell size");
   const double radius_squared = radius * radius;
   const int n = static_cast<int>(entries_.size());
   for (int a = 0; a < n; ++a) {
     const Entry& e = entries_[a];
-    const std::int64_t x = e.cell[0], y = e.cell[1], z = e.cell[2];
+    auto pair = [&](const Entry& f, double squared) { visit(e.index, f.index, squared); };
     // The own cell: the entries after this one in its bucket (a bucket holds whole cells).
-    const std::size_t own = bucket_of(e.cell);
-    for (int k = a + 1; k < bucket_begin_[own + 1]; ++k) {
-      const Entry& f = entries_[k];
-      if (f.cell[0] != x || f.cell[1] != y || f.cell[2] != z) continue;
-      const double squared = (f.position - e.position).squaredNorm();
-      if (squared < radius_squared) visit(e.index, f.index, squared);
-    }
+    visit_cell(e.cell, a + 1, e.position, radius_squared, pair);
     // The 13 neighbours after the own cell in (z, y, x) order: (0, 0, 1), (0, 1, -1..1),
     // (1, -1..1, -1..1) as (dz, dy, dx).
     for (int dz = 0; dz <= 1; ++dz)
       for (int dy = dz == 0 ? 0 : -1; dy <= 1; ++dy)
-        for (int dx = dz == 0 && dy == 0 ? 1 : -1; dx <= 1; ++dx) {
-          const std::int64_t cx = x + dx, cy = y + dy, cz = z + dz;
-          const std::size_t bucket = bucket_of({cx, cy, cz});
-          for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
-            const Entry& f = entries_[k];
-            if (f.cell[0] != cx || f.cell[1] != cy || f.cell[2] != cz) continue;
-            const double squared = (f.position - e.position).squaredNorm();
-            if (squared < radius_squared) visit(e.index, f.index, squared);
-          }
-        }
+        for (int dx = dz == 0 && dy == 0 ? 1 : -1; dx <= 1; ++dx)
+          visit_cell({e.cell[0] + dx, e.cell[1] + dy, e.cell[2] + dz}, 0, e.position,
+                     radius_squared, pair);
   }
 }
 
@@ -140,17 +147,9 @@ void SpatialHash::visit_box(const Vec3& q, double radius, const std::array<std::
   const double radius_squared = radius * radius;
   for (std::int64_t z = low[2]; z <= high[2]; ++z)
     for (std::int64_t y = low[1]; y <= high[1]; ++y)
-      for (std::int64_t x = low[0]; x <= high[0]; ++x) {
-        const std::size_t bucket = bucket_of({x, y, z});
-        for (int k = bucket_begin_[bucket]; k < bucket_begin_[bucket + 1]; ++k) {
-          const Entry& e = entries_[k];
-          // Other cells that share the bucket are skipped, so each point is seen once.
-          // (Element-wise: std::array's operator!= is a memcmp call, ~10 % of a closure.)
-          if (e.cell[0] != x || e.cell[1] != y || e.cell[2] != z) continue;
-          const double squared = (e.position - q).squaredNorm();
-          if (squared < radius_squared) visit(e.index, squared);
-        }
-      }
+      for (std::int64_t x = low[0]; x <= high[0]; ++x)
+        visit_cell({x, y, z}, 0, q, radius_squared,
+                   [&](const Entry& e, double squared) { visit(e.index, squared); });
 }
 
 }  // namespace valveplan::fem
