@@ -98,6 +98,20 @@ std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int f
   return points_at_arc_lengths(loop, first, last, targets);
 }
 
+AnnulusCurve resample_annulus_arcs(const std::vector<Vec3>& loop, int commissure,
+                                   int anterior_divisions, int posterior_divisions,
+                                   double end_zone, double factor) {
+  VP_CHECK(anterior_divisions >= 1 && posterior_divisions >= 1, "positive divisions expected");
+  AnnulusCurve curve;
+  curve.points =
+      resample_arc_refined_ends(loop, 0, commissure, anterior_divisions, end_zone, factor);
+  curve.anterolateral_commissure = static_cast<int>(curve.points.size());
+  const std::vector<Vec3> posterior =
+      resample_arc_refined_ends(loop, commissure, 0, posterior_divisions, end_zone, factor);
+  curve.points.insert(curve.points.end(), posterior.begin(), posterior.end());
+  return curve;
+}
+
 namespace {
 
 // Arc-length centroid and second moment of a closed loop. Each segment is a uniform line

@@ -39,6 +39,12 @@ std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int las
 /// (factor - 1) x the zones' length) / length). factor 1 or end_zone 0: resample_arc.
 std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int first, int last,
                                             int count, double end_zone, double factor);
+/// The closed loop (loop[0] the posteromedial commissure, loop[commissure] the
+/// anterolateral one) as an AnnulusCurve: the anterior arc loop[0] -> loop[commissure] and
+/// the posterior arc back to loop[0], each by resample_arc_refined_ends with its divisions.
+AnnulusCurve resample_annulus_arcs(const std::vector<Vec3>& loop, int commissure,
+                                   int anterior_divisions, int posterior_divisions,
+                                   double end_zone, double factor);
 
 /// Least-squares plane of the closed loop, each segment weighted by its length (so an
 /// uneven point density does not bias it): centroid and unit normal (the eigenvector of

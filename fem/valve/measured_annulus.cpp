@@ -120,16 +120,8 @@ MeasuredAnnulus orient_measured_annulus(const MeasuredValveSkeleton& skeleton) {
 
 AnnulusCurve resample_measured_annulus(const MeasuredAnnulus& annulus, int anterior_divisions,
                                        int posterior_divisions, double end_zone, double factor) {
-  VP_CHECK(anterior_divisions >= 1 && posterior_divisions >= 1, "positive divisions expected");
-  const int k = annulus.anterolateral_commissure;
-  AnnulusCurve curve;
-  curve.points =
-      resample_arc_refined_ends(annulus.loop, 0, k, anterior_divisions, end_zone, factor);
-  curve.anterolateral_commissure = static_cast<int>(curve.points.size());
-  const std::vector<Vec3> posterior =
-      resample_arc_refined_ends(annulus.loop, k, 0, posterior_divisions, end_zone, factor);
-  curve.points.insert(curve.points.end(), posterior.begin(), posterior.end());
-  return curve;
+  return resample_annulus_arcs(annulus.loop, annulus.anterolateral_commissure,
+                               anterior_divisions, posterior_divisions, end_zone, factor);
 }
 
 std::pair<Vec3, Vec3> cluster_papillary_tips(const std::vector<Vec3>& points,

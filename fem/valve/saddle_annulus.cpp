@@ -31,18 +31,11 @@ std::vector<Vec3> saddle_annulus_polyline(const MitralValveParameters& parameter
 
 AnnulusCurve saddle_annulus(const MitralValveParameters& parameters, int anterior_divisions,
                             int posterior_divisions) {
-  VP_CHECK(anterior_divisions >= 1 && posterior_divisions >= 1, "positive divisions expected");
   constexpr int samples = 4096;
-  const std::vector<Vec3> dense = saddle_annulus_polyline(parameters, samples);
-  AnnulusCurve curve;
-  const double zone = parameters.commissural_refinement_zone();
-  const double factor = parameters.commissural_refinement;
-  curve.points = resample_arc_refined_ends(dense, 0, samples / 2, anterior_divisions, zone, factor);
-  curve.anterolateral_commissure = static_cast<int>(curve.points.size());
-  const std::vector<Vec3> posterior =
-      resample_arc_refined_ends(dense, samples / 2, 0, posterior_divisions, zone, factor);
-  curve.points.insert(curve.points.end(), posterior.begin(), posterior.end());
-  return curve;
+  return resample_annulus_arcs(saddle_annulus_polyline(parameters, samples), samples / 2,
+                               anterior_divisions, posterior_divisions,
+                               parameters.commissural_refinement_zone(),
+                               parameters.commissural_refinement);
 }
 
 }  // namespace valveplan::fem
