@@ -30,6 +30,14 @@ void require_set(const Map& sets, const std::string& name, const std::string& ke
         key, std::string("no ") + kind + " '" + name + "' in the mesh (" + available(sets) + ")");
 }
 
+// require_set for each of a list of names, under the key "key[i]".
+template <class Map>
+void require_sets(const Map& sets, const std::vector<std::string>& names, const std::string& key,
+                  const char* kind) {
+  for (size_t i = 0; i < names.size(); ++i)
+    require_set(sets, names[i], key + "[" + std::to_string(i) + "]", kind);
+}
+
 ElementFields element_fields(const ModelBuild& build, const Mesh& mesh, const VectorXd& x) {
   ElementFields fields;
   fields.first_principal_stress_kpa.assign(mesh.shells.size(), 0.0);
@@ -99,9 +107,7 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
     if (!scenario.metrics.leaflet_set.empty())
       require_set(mesh.shell_sets, scenario.metrics.leaflet_set, "metrics.leaflet_set",
                   "shell set");
-    for (size_t i = 0; i < scenario.metrics.regions.size(); ++i)
-      require_set(mesh.shell_sets, scenario.metrics.regions[i],
-                  "metrics.regions[" + std::to_string(i) + "]", "shell set");
+    require_sets(mesh.shell_sets, scenario.metrics.regions, "metrics.regions", "shell set");
     const MetricsSpec& m = scenario.metrics;
     const bool any = !m.coaptation_anterior.empty() || !m.coaptation_posterior.empty() ||
                      !m.coaptation_line_set.empty();
@@ -114,12 +120,10 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
         throw ConfigError(missing,
                           "the coaptation gap needs coaptation_anterior, "
                           "coaptation_posterior and coaptation_line_set (or none)");
-      for (size_t i = 0; i < m.coaptation_anterior.size(); ++i)
-        require_set(mesh.shell_sets, m.coaptation_anterior[i],
-                    "metrics.coaptation_anterior[" + std::to_string(i) + "]", "shell set");
-      for (size_t i = 0; i < m.coaptation_posterior.size(); ++i)
-        require_set(mesh.shell_sets, m.coaptation_posterior[i],
-                    "metrics.coaptation_posterior[" + std::to_string(i) + "]", "shell set");
+      require_sets(mesh.shell_sets, m.coaptation_anterior, "metrics.coaptation_anterior",
+                   "shell set");
+      require_sets(mesh.shell_sets, m.coaptation_posterior, "metrics.coaptation_posterior",
+                   "shell set");
       require_set(mesh.node_sets, m.coaptation_line_set, "metrics.coaptation_line_set", "node set");
       if (mesh.node_sets.at(m.coaptation_line_set).size() != 2)
         throw ConfigError("metrics.coaptation_line_set",
@@ -128,13 +132,9 @@ void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
   }
   if (scenario.contact.enabled) {
     if (mesh.shells.empty()) throw ConfigError("contact", "the mesh has no shell elements");
-    for (size_t i = 0; i < scenario.contact.surfaces.size(); ++i)
-      require_set(mesh.shell_sets, scenario.contact.surfaces[i],
-                  "contact.surfaces[" + std::to_string(i) + "]", "shell set");
+    require_sets(mesh.shell_sets, scenario.contact.surfaces, "contact.surfaces", "shell set");
   }
-  for (size_t i = 0; i < scenario.report_node_sets.size(); ++i)
-    require_set(mesh.node_sets, scenario.report_node_sets[i],
-                "output.node_sets[" + std::to_string(i) + "]", "node set");
+  require_sets(mesh.node_sets, scenario.report_node_sets, "output.node_sets", "node set");
   if (mesh.shells.empty() && mesh.springs.empty())
     throw InputError(scenario.mesh.string(), 0, "the mesh has no elements");
 }
@@ -157,10 +157,14 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
   options.statistics.percentile = spec.percentile;
   options.statistics.area_weighted = spec.area_weighted;
   if (!spec.coaptation_line_set.empty()) {
-    for (const std::string& set : spec.coaptation_anterior)
-      for (int e : mesh.shell_sets.at(set)) options.coaptation.side_a.push_back(e);
-    for (const std::string& set : spec.coaptation_posterior)
-      for (int e : mesh.shell_sets.at(set)) options.coaptation.side_b.push_back(e);
+    auto shells_of = [&](const std::vector<std::string>& sets) {
+      std::vector<int> shells;
+      for (const std::string& set : sets)
+        for (int e : mesh.shell_sets.at(set)) shells.push_back(e);
+      return shells;
+    };
+    options.coaptation.side_a = shells_of(spec.coaptation_anterior);
+    options.coaptation.side_b = shells_of(spec.coaptation_posterior);
     const std::vector<int>& ends = mesh.node_sets.at(spec.coaptation_line_set);
     options.coaptation.start_node = ends.at(0);
     options.coaptation.end_node = ends.at(1);
