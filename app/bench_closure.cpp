@@ -122,13 +122,9 @@ VectorXd read_state(const std::string& path, int node_count) {
   return x;
 }
 
-/// The metrics' coaptation gap (fem/metrics/coaptation_gap.hpp; for valves the anterior
-/// against the posterior and commissural leaflets, commissure to commissure): an orifice
-/// estimate independent of the ROA's wrap and rays, with the open cuts 1 mm apart in the
-/// valve frame.
 // The contact map of each commissural leaflet and two columns either side, one character
 // per shell (rows from the annulus down to the free edge; ' ' none, '.' < 1/3, 'o' < 2/3,
-// '#' more of its area in contact), to see which fold state each commissure took.
+// '#' more of its area in contact), to see how much of each commissure's fold is in contact.
 void print_fold_maps(const ValveModel& valve, const ContactAreaResult& map) {
   const int n = valve.circumferential_divisions, m = valve.radial_divisions;
   if (n <= 0 || m <= 0) return;
@@ -158,6 +154,10 @@ void print_fold_maps(const ValveModel& valve, const ContactAreaResult& map) {
   }
 }
 
+/// The metrics' coaptation gap (fem/metrics/coaptation_gap.hpp; for valves the anterior
+/// against the posterior and commissural leaflets, commissure to commissure): an orifice
+/// estimate independent of the ROA's wrap and rays, with the open cuts 1 mm apart in the
+/// valve frame.
 void print_coaptation_gap(const ValveModel& valve, const CoaptationGapProfile& gap) {
   double widest = 0.0;
   for (const CoaptationCut& cut : gap.cuts) widest = std::max(widest, cut.gap);
