@@ -99,8 +99,8 @@ std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int f
 }
 
 AnnulusCurve resample_annulus_arcs(const std::vector<Vec3>& loop, int commissure,
-                                   int anterior_divisions, int posterior_divisions,
-                                   double end_zone, double factor) {
+                                   int anterior_divisions, int posterior_divisions, double end_zone,
+                                   double factor) {
   VP_CHECK(anterior_divisions >= 1 && posterior_divisions >= 1, "positive divisions expected");
   AnnulusCurve curve;
   curve.points =

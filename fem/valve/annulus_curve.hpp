@@ -43,8 +43,8 @@ std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int f
 /// anterolateral one) as an AnnulusCurve: the anterior arc loop[0] -> loop[commissure] and
 /// the posterior arc back to loop[0], each by resample_arc_refined_ends with its divisions.
 AnnulusCurve resample_annulus_arcs(const std::vector<Vec3>& loop, int commissure,
-                                   int anterior_divisions, int posterior_divisions,
-                                   double end_zone, double factor);
+                                   int anterior_divisions, int posterior_divisions, double end_zone,
+                                   double factor);
 
 /// Least-squares plane of the closed loop, each segment weighted by its length (so an
 /// uneven point density does not bias it): centroid and unit normal (the eigenvector of

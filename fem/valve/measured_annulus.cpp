@@ -120,8 +120,8 @@ MeasuredAnnulus orient_measured_annulus(const MeasuredValveSkeleton& skeleton) {
 
 AnnulusCurve resample_measured_annulus(const MeasuredAnnulus& annulus, int anterior_divisions,
                                        int posterior_divisions, double end_zone, double factor) {
-  return resample_annulus_arcs(annulus.loop, annulus.anterolateral_commissure,
-                               anterior_divisions, posterior_divisions, end_zone, factor);
+  return resample_annulus_arcs(annulus.loop, annulus.anterolateral_commissure, anterior_divisions,
+                               posterior_divisions, end_zone, factor);
 }
 
 std::pair<Vec3, Vec3> cluster_papillary_tips(const std::vector<Vec3>& points,
