@@ -22,8 +22,12 @@ inline constexpr double valve_mass_damping = 1e-3;
 inline constexpr double valve_initial_increment = 0.25;
 /// Default trust radius of a valve's pseudo-transient steps, in median shell edges: about
 /// half an element, within which a step's linearization of the leaflets' rotations holds.
-/// 0.5 mm on the default 1 mm mesh (median edge 0.84 mm); measured on the prolapse closure
-/// at 0.3, 0.5, 0.75 and 1.0 mm (docs/closure_history.md, "Closure benchmark").
+/// 0.31 mm on the default mesh (median edge 0.51 mm: the refined commissures' columns are
+/// 1/3 mm apart) and 0.50 mm on the uniform 1 mm grid (median edge 0.84 mm); measured on
+/// the uniform grid's prolapse closure at 0.3, 0.5, 0.75 and 1.0 mm (docs/
+/// closure_history.md, "Closure benchmark"). On the default mesh a fixed 0.5 mm took
+/// 432 / 1,044 (a cut-back) / 485 steps against 312 / 350 / 435 (README, "Closure
+/// benchmark"): the refined elements want the shorter steps the median gives them.
 inline constexpr double valve_trust_radius_edges = 0.6;
 
 /// Pressure conversion [kPa per mmHg] (101.325 kPa / 760 mmHg).
