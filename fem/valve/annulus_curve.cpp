@@ -70,10 +70,6 @@ std::vector<Vec3> points_at_arc_lengths(const std::vector<Vec3>& loop, int first
 
 }  // namespace
 
-std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int last, int count) {
-  return resample_arc_refined_ends(loop, first, last, count, 0.0, 1.0);
-}
-
 std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int first, int last,
                                             int count, double end_zone, double factor) {
   const int n = static_cast<int>(loop.size());

@@ -29,14 +29,13 @@ std::vector<double> cumulative_arc_length(const std::vector<Vec3>& loop);
 /// to loop[last] [mm].
 double arc_length_between(const std::vector<Vec3>& loop, int first, int last);
 
-/// `count` points at uniform arc-length spacing along the closed loop's arc from
-/// loop[first] forward to loop[last] (linear interpolation between the loop's points):
-/// the first is loop[first], loop[last] itself is excluded. count >= 1.
-std::vector<Vec3> resample_arc(const std::vector<Vec3>& loop, int first, int last, int count);
-/// As resample_arc, but `factor` (>= 1) times denser within `end_zone` [mm] of either end
-/// of the arc (each zone at most half the arc): the spacing is length / count between the
-/// zones and that / factor in them, so the point count is round(count x (length +
-/// (factor - 1) x the zones' length) / length). factor 1 or end_zone 0: resample_arc.
+/// Points along the closed loop's arc from loop[first] forward to loop[last] (linear
+/// interpolation between the loop's points; the first is loop[first], loop[last] itself is
+/// excluded), `factor` (>= 1) times denser within `end_zone` [mm] of either end of the arc
+/// (each zone at most half the arc): the spacing is length / count between the zones and
+/// that / factor in them, so the point count is round(count x (length + (factor - 1) x the
+/// zones' length) / length). factor 1 or end_zone 0: `count` points at uniform arc-length
+/// spacing. count >= 1.
 std::vector<Vec3> resample_arc_refined_ends(const std::vector<Vec3>& loop, int first, int last,
                                             int count, double end_zone, double factor);
 /// The closed loop (loop[0] the posteromedial commissure, loop[commissure] the

@@ -56,8 +56,7 @@ MeasuredAnnulus orient_measured_annulus(const MeasuredValveSkeleton& skeleton);
 /// shorter (and more) within `end_zone` [mm] of the commissures
 /// (resample_arc_refined_ends).
 AnnulusCurve resample_measured_annulus(const MeasuredAnnulus& annulus, int anterior_divisions,
-                                       int posterior_divisions, double end_zone = 0.0,
-                                       double factor = 1.0);
+                                       int posterior_divisions, double end_zone, double factor);
 
 /// Two tips (anterolateral, posteromedial) in the valve frame from points given in the
 /// valve frame, by k-means with k = 2. Throws InputError naming `source` when there are
