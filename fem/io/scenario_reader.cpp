@@ -252,6 +252,7 @@ constexpr GeneratorRealKey generator_reals[] = {
     {"posterior_side_scallop_height", &P::posterior_side_scallop_height},
     {"commissural_height", &P::commissural_height},
     {"indentation_height", &P::indentation_height},
+    {"posterior_indentation_height", &P::posterior_indentation_height},
     {"commissural_width", &P::commissural_width},
     {"p2_width_fraction", &P::p2_width_fraction},
     {"anterior_profile_exponent", &P::anterior_profile_exponent},

@@ -58,8 +58,7 @@ LeafletLayout::LeafletLayout(double anterior_arc, double posterior_arc,
                              const MitralValveParameters& parameters)
     : anterior_arc_(anterior_arc),
       posterior_arc_(posterior_arc),
-      half_commissure_(0.5 * parameters.commissural_width),
-      indentation_(parameters.indentation_height) {
+      half_commissure_(0.5 * parameters.commissural_width) {
   VP_CHECK(anterior_arc > 0.0 && posterior_arc > 0.0, "positive arc lengths expected");
   const double width = parameters.commissural_width;
   if (width > 0.4 * std::min(anterior_arc, posterior_arc))
@@ -75,15 +74,18 @@ LeafletLayout::LeafletLayout(double anterior_arc, double posterior_arc,
   const double posterior_start = anterior_arc + w;
   const double q_anterior = parameters.anterior_profile_exponent;
   const double q_scallop = parameters.scallop_profile_exponent;
+  const double v = parameters.indentation_height;
+  const double cleft = parameters.posterior_indentation_height;
   scallops_ = {
-      {-w, w, parameters.commissural_height, q_scallop},
-      {w, anterior_arc - w, parameters.anterior_height, q_anterior},
-      {anterior_arc - w, anterior_arc + w, parameters.commissural_height, q_scallop},
-      {posterior_start, posterior_start + side, parameters.posterior_side_scallop_height,
-       q_scallop},
-      {posterior_start + side, posterior_start + side + p2, parameters.posterior_height, q_scallop},
+      {-w, w, parameters.commissural_height, q_scallop, v, v},
+      {w, anterior_arc - w, parameters.anterior_height, q_anterior, v, v},
+      {anterior_arc - w, anterior_arc + w, parameters.commissural_height, q_scallop, v, v},
+      {posterior_start, posterior_start + side, parameters.posterior_side_scallop_height, q_scallop,
+       v, cleft},
+      {posterior_start + side, posterior_start + side + p2, parameters.posterior_height, q_scallop,
+       cleft, cleft},
       {posterior_start + side + p2, perimeter() - w, parameters.posterior_side_scallop_height,
-       q_scallop},
+       q_scallop, cleft, v},
   };
   const double third = anterior_leaflet / 3.0;
   regions_ = {
@@ -110,10 +112,11 @@ double LeafletLayout::height(double arc) const {
   for (const Scallop& scallop : scallops_) {
     if (s >= scallop.end && &scallop != &scallops_.back()) continue;
     const double u = std::clamp((s - scallop.start) / (scallop.end - scallop.start), 0.0, 1.0);
-    return indentation_ + (scallop.peak - indentation_) *
-                              std::pow(std::sin(std::numbers::pi * u), scallop.exponent);
+    const double base = (1.0 - u) * scallop.start_indentation + u * scallop.end_indentation;
+    return base +
+           (scallop.peak - base) * std::pow(std::sin(std::numbers::pi * u), scallop.exponent);
   }
-  return indentation_;
+  return scallops_.back().end_indentation;
 }
 
 LeafletRegion LeafletLayout::region(double arc) const {
@@ -138,8 +141,9 @@ bool LeafletLayout::anterolateral_side(double arc) const {
 }
 
 double LeafletLayout::tallest_height() const {
-  double tallest = indentation_;
-  for (const Scallop& scallop : scallops_) tallest = std::max(tallest, scallop.peak);
+  double tallest = 0.0;
+  for (const Scallop& scallop : scallops_)
+    tallest = std::max({tallest, scallop.peak, scallop.start_indentation, scallop.end_indentation});
   return tallest;
 }
 

@@ -13,12 +13,14 @@
 //                           P1 and P3 (1 - f)/2 each)
 //
 // Heights. Each leaflet or scallop (the anterior leaflet is one scallop; P1, P2, P3 and
-// each commissural leaflet are one each) rises from the indentation height v at its ends
-// to its peak height at its middle:
-//     h(u) = v + (peak - v) sin(pi u)^q,   u in [0, 1] across the scallop,
+// each commissural leaflet are one each) rises from the indentation heights v0 and v1 at
+// its ends to its peak height at its middle:
+//     h(u) = v(u) + (peak - v(u)) sin(pi u)^q,   v(u) = (1 - u) v0 + u v1,   u in [0, 1],
 // with q the anterior or scallop profile exponent (q = 1: sine arches meeting in V-shaped
-// indentations; q < 1: sharper, cleft-like ones). h is continuous and >= v > 0, so the
-// leaflet skirt is one continuous surface.
+// indentations; q < 1: sharper, cleft-like ones). The indentations between the posterior
+// scallops (P1/P2, P2/P3) are at posterior_indentation_height, the others (between
+// leaflets) at indentation_height. h is continuous and >= min(v) > 0, so the leaflet skirt
+// is one continuous surface.
 //
 // Papillary sides. The anterolateral papillary muscle serves [L_a/2, L_a + L_p/2) (from
 // the middle of A2 over the anterolateral commissure to the middle of P2), the
@@ -83,6 +85,8 @@ class LeafletLayout {
     double end = 0.0;    ///< [mm]
     double peak = 0.0;   ///< height at the middle [mm]
     double exponent = 1.0;
+    double start_indentation = 0.0;  ///< height at start [mm]
+    double end_indentation = 0.0;    ///< height at end [mm]
   };
   // s mapped into [-w/2, L - w/2).
   double normalized(double arc) const;
@@ -90,7 +94,6 @@ class LeafletLayout {
   double anterior_arc_;
   double posterior_arc_;
   double half_commissure_;
-  double indentation_;
   std::vector<Scallop> scallops_;  ///< in arc order, covering [-w/2, L - w/2)
   std::vector<std::pair<LeafletRegion, std::pair<double, double>>> regions_;  ///< in arc order
 };

@@ -51,18 +51,28 @@ void MitralValveParameters::validate() const {
                "> 0 [mm]");
   require_open("commissural_height", commissural_height, 0.0, infinity, "> 0 [mm]");
   require_open("indentation_height", indentation_height, 0.0, infinity, "> 0 [mm]");
+  require_open("posterior_indentation_height", posterior_indentation_height, 0.0, infinity,
+               "> 0 [mm]");
   // Every scallop must rise from its indentations, so the free edge is scalloped.
   const struct {
     const char* member;
     double value;
-  } peaks[] = {{"anterior_height", anterior_height},
-               {"posterior_height", posterior_height},
-               {"posterior_side_scallop_height", posterior_side_scallop_height},
-               {"commissural_height", commissural_height}};
+    const char* indentation;
+    double indentation_value;
+  } peaks[] = {
+      {"anterior_height", anterior_height, "indentation_height", indentation_height},
+      {"commissural_height", commissural_height, "indentation_height", indentation_height},
+      {"posterior_side_scallop_height", posterior_side_scallop_height, "indentation_height",
+       indentation_height},
+      {"posterior_side_scallop_height", posterior_side_scallop_height,
+       "posterior_indentation_height", posterior_indentation_height},
+      {"posterior_height", posterior_height, "posterior_indentation_height",
+       posterior_indentation_height},
+  };
   for (const auto& peak : peaks)
-    if (peak.value < indentation_height)
-      throw ConfigError(key(peak.member), "must be >= valve.indentation_height (" +
-                                              std::to_string(indentation_height) + " mm)" +
+    if (peak.value < peak.indentation_value)
+      throw ConfigError(key(peak.member), "must be >= " + key(peak.indentation) + " (" +
+                                              std::to_string(peak.indentation_value) + " mm)" +
                                               got(peak.value));
   require_open("commissural_width", commissural_width, 0.0, infinity, "> 0 [mm]");
   require_closed("p2_width_fraction", p2_width_fraction, 0.1, 0.8, "in [0.1, 0.8]");

@@ -47,10 +47,17 @@ struct MitralValveParameters {
   double posterior_side_scallop_height = 11.0;
   /// Height of each commissural leaflet at its commissure [mm]. Default 9.
   double commissural_height = 9.0;
-  /// Height at the indentations between neighbouring scallops and leaflets (P1/P2, P2/P3,
-  /// commissural/P1, commissural/anterior, ...) [mm]: the free edge dips to it. Default 7
-  /// (at 6 the closed normal valve keeps a 0.03 cm^2 gap at the P1/P2 cleft).
+  /// Height at the indentations between neighbouring leaflets (each commissural leaflet and
+  /// the anterior leaflet, P1 or P3) [mm]: the free edge dips to it. Default 7.
   double indentation_height = 7.0;
+  /// Height at the indentations between the posterior scallops (P1/P2, P2/P3) [mm]. Default
+  /// 8: they are 36 % and 27 % of the depth of P2 and P1/P3 deep. Normal indentations are
+  /// shallower than half the adjacent scallop's height (Mantovani et al. 2014, cleft-like
+  /// indentations in myxomatous disease, defined as reaching at least half of it). At 7,
+  /// 44 % of P2, the normal valve's clefts did not quite seal at 100 mmHg: ROA 0.045-0.061
+  /// cm^2 over three solution paths, the check being < 0.05; at 8, 0 on all of them (README,
+  /// "The built-in valves").
+  double posterior_indentation_height = 8.0;
   /// Annulus arc length of each commissural leaflet, centred on its commissure [mm].
   /// Default 8.
   double commissural_width = 8.0;
@@ -87,10 +94,10 @@ struct MitralValveParameters {
   /// 0.6 mm (first order in the element size, with a large constant); with columns 3 times
   /// closer, 41.3 mm² at 1.0 mm and 42.0 mm² at 0.75 mm (README, "Mesh refinement"), at
   /// 1.4-2x the closure time. With 3, the CA and S1 p95 of the three built-in valves and the
-  /// ROA of the two leaking ones change by less than 7 % from 1.0 to 0.75 mm (the normal
-  /// valve's ROA, 0.044 and 0.033 cm², is its clefts' near-zero opening); with 1, the
-  /// dilated CA changed by +23-26 %, and the normal and prolapse CA were 10-12 % under the
-  /// refined ones.
+  /// ROA of the two leaking ones change by less than 7 % from 1.0 to 0.75 mm (medians over
+  /// three paths for the dilated valve; the normal valve's ROA is 0 at both); with 1 (and
+  /// every indentation at 7 mm) the dilated CA changed by +23-26 %, and the normal and
+  /// prolapse CA were 10-12 % under the refined ones.
   double commissural_refinement = 3.0;
   /// How far the refined columns reach past each commissural leaflet into its neighbours
   /// [mm] (the zone is commissural_width / 2 + this from the commissure).

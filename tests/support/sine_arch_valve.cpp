@@ -10,6 +10,7 @@ fem::MitralValveParameters sine_arch_parameters() {
   p.posterior_side_scallop_height = 10.0;
   p.commissural_height = 7.5;
   p.indentation_height = 6.0;
+  p.posterior_indentation_height = 6.0;
   p.anterior_profile_exponent = 1.0;
   p.scallop_profile_exponent = 1.0;
   p.chord_slack = 5.0;

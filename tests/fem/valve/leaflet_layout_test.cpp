@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "fem/core/check.hpp"
 #include "tests/support/sine_arch_valve.hpp"
 
@@ -77,6 +80,42 @@ TEST_F(LeafletLayoutTest, HeightsPeakAtTheMiddlesAndDipAtTheIndentations) {
     EXPECT_NEAR(layout.height(s), layout.height(s + 100.0), 1e-9);
   }
   EXPECT_DOUBLE_EQ(layout.tallest_height(), 19.0);
+}
+
+TEST_F(LeafletLayoutTest, PosteriorIndentationsHaveTheirOwnHeight) {
+  parameters.posterior_indentation_height = 8.0;
+  const LeafletLayout shallow{40.0, 60.0, parameters};
+  const auto p1 = shallow.interval(LeafletRegion::P1);
+  const auto p2 = shallow.interval(LeafletRegion::P2);
+  const auto p3 = shallow.interval(LeafletRegion::P3);
+  // The clefts P1/P2 and P2/P3 at 8 mm, approached from both sides (the profile is
+  // continuous there); the indentations between leaflets stay at 6 mm.
+  for (const double cleft : {p1.second, p2.second}) {
+    EXPECT_NEAR(shallow.height(cleft), 8.0, 1e-6);
+    EXPECT_NEAR(shallow.height(cleft - 1e-9), 8.0, 1e-3);
+  }
+  EXPECT_NEAR(shallow.height(p1.first), 6.0, 1e-6);
+  EXPECT_NEAR(shallow.height(p3.second - 1e-9), 6.0, 1e-3);
+  EXPECT_NEAR(shallow.height(40.0 + 4.0), 6.0, 1e-6);  // anterolateral commissural / P1
+  // The peaks are unchanged: P2 at its middle, P1 and P3 at theirs (sin(pi/2) = 1).
+  EXPECT_DOUBLE_EQ(shallow.height(70.0), 11.5);
+  EXPECT_DOUBLE_EQ(shallow.height(0.5 * (p1.first + p1.second)), 10.0);
+  EXPECT_DOUBLE_EQ(shallow.height(0.5 * (p3.first + p3.second)), 10.0);
+  // Only the posterior leaflet moves, and only up (its base rises linearly to the clefts).
+  for (double s = -10.0; s < 110.0; s += 0.37) {
+    const bool posterior = is_posterior(shallow.region(s));
+    if (posterior) {
+      EXPECT_GE(shallow.height(s), layout.height(s) - 1e-12) << s;
+    } else {
+      EXPECT_DOUBLE_EQ(shallow.height(s), layout.height(s)) << s;
+    }
+  }
+  // A quarter of the way across P1, whose base runs from 6 mm at its start to 8 mm at the
+  // P1/P2 cleft: base 6.5 mm, h = base + (peak - base) sin(pi u) (q = 1 here).
+  const double u = 0.25;
+  const double base = 6.0 + u * (8.0 - 6.0);
+  EXPECT_NEAR(shallow.height(p1.first + u * (p1.second - p1.first)),
+              base + (10.0 - base) * std::sin(std::numbers::pi * u), 1e-9);
 }
 
 TEST_F(LeafletLayoutTest, PapillarySidesSplitAtTheMiddlesOfA2AndP2) {

@@ -495,6 +495,12 @@ TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
   parameters.indentation_height = parameters.commissural_height + 0.5;
   EXPECT_EQ(key_of(parameters), "generator.commissural_height");
   parameters = {};
+  parameters.posterior_indentation_height = parameters.posterior_side_scallop_height + 0.5;
+  EXPECT_EQ(key_of(parameters), "generator.posterior_side_scallop_height");
+  parameters = {};
+  parameters.posterior_indentation_height = 0.0;
+  EXPECT_EQ(key_of(parameters), "generator.posterior_indentation_height");
+  parameters = {};
   parameters.circumferential_divisions = 10;
   EXPECT_EQ(key_of(parameters), "generator.circumferential_divisions");
   parameters = {};

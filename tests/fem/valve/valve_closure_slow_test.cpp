@@ -162,12 +162,11 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   const ClinicalMetrics& m = c.result.metrics.back();
   const VectorXd& x = c.result.positions.back();
   print_closure("prolapse", c);
-  // It leaks through a window under the billowing P2 that opens sideways: straight lines
-  // pass it only within ~20 deg of the direction it is measured along, 47 deg from the
-  // annular axis toward the anterior leaflet; area 0.59 cm^2 (0.58-0.59 with the metric's
-  // patch at h/2 or 2h, shrink step 0.3 or 0.8, 17 rays per cone; 0.59 at the 0.75 mm
-  // mesh). Severe: above the paper's 0.4 cm^2. The coaptation gap summed over cuts, a
-  // lower bound of the anatomic orifice by other means, gives 0.63.
+  // It leaks through a window under the billowing P2 that opens sideways, measured along
+  // the direction that shows it most: 0.49 cm^2 (0.48-0.49 over three paths, 0.46 at the
+  // 0.75 mm mesh; README "Where it stands"). Severe: above the paper's 0.4 cm^2. The
+  // coaptation gap summed over cuts, a lower bound of the anatomic orifice by other
+  // means, gives 0.53.
   EXPECT_GT(m.roa.area_cm2, 0.4);
   EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.2);
   EXPECT_GE(m.roa.seed_cells, 20);
@@ -195,7 +194,7 @@ TEST(ValveClosureSlow, NormalValveCloses) {
   print_closure("normal", c);
   EXPECT_LT(m.roa.area_cm2, 0.05);
   EXPECT_GT(m.contact.area_cm2, 0.5);
-  // Coaptation along the whole line, the central A2-P2 included (~0.09 and ~0.10 cm^2).
+  // Coaptation along the whole line, the central A2-P2 included (~0.09 and ~0.11 cm^2).
   expect_wrap_converged_and_regions_add_up(m);
   for (const char* region : {"A1", "A2", "A3", "P1", "P2", "P3"})
     EXPECT_GT(m.contact_regions_cm2.at(region), 0.03) << region;
@@ -208,9 +207,9 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   ASSERT_TRUE(c.result.converged) << c.result.message;
   const ClinicalMetrics& m = c.result.metrics.back();
   print_closure("dilated", c);
-  // A slit along the curved coaptation line (0.69 cm^2; the coaptation gap 0.80: seen
+  // A slit along the curved coaptation line (0.72 cm^2; the coaptation gap 0.78: seen
   // from one direction a curved slit shows less than its anatomic area; the ROA is
-  // 0.66-0.70 over five paths, README "How much the closed state depends on the path").
+  // 0.71-0.72 over three paths, README "Where it stands").
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.25);
   expect_wrap_converged_and_regions_add_up(m);
