@@ -51,12 +51,13 @@ struct MitralValveParameters {
   /// the anterior leaflet, P1 or P3) [mm]: the free edge dips to it. Default 7.
   double indentation_height = 7.0;
   /// Height at the indentations between the posterior scallops (P1/P2, P2/P3) [mm]. Default
-  /// 8: they are 36 % and 27 % of the depth of P2 and P1/P3 deep. Normal indentations are
-  /// shallower than half the adjacent scallop's height (Mantovani et al. 2014, cleft-like
-  /// indentations in myxomatous disease, defined as reaching at least half of it). At 7,
-  /// 44 % of P2, the normal valve's clefts did not quite seal at 100 mmHg: ROA 0.045-0.061
-  /// cm^2 over three solution paths, the check being < 0.05; at 8, 0 on all of them (README,
-  /// "The built-in valves").
+  /// 8: each cleft then reaches 36 % of the way down P2 (4.5 of 12.5 mm) and 27 % down P1
+  /// or P3. Normal indentations are shallower than half the adjacent scallop (cleft-like
+  /// indentations, a finding of myxomatous disease, are defined as reaching at least half
+  /// of it: Mantovani et al., Heart Valve Society 2014). At 7 (44 % of P2) the normal
+  /// valve's clefts did not quite seal at 100 mmHg: ROA 0.045-0.061 cm^2 over three
+  /// solution paths, the check being < 0.05; at 8, 0 on all three (README, "Where it
+  /// stands").
   double posterior_indentation_height = 8.0;
   /// Annulus arc length of each commissural leaflet, centred on its commissure [mm].
   /// Default 8.
