@@ -159,6 +159,10 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   }
 }
 
+// Newton solves of one static increment, each from the last one's solution, while the
+// terms admit pairs at it (see solve_increment).
+constexpr int max_admission_rounds = 10;
+
 // One increment to time t from the converged *y; on success *y is the new equilibrium.
 NewtonReport solve_increment(Model& model, double t, const SteppingOptions& options,
                              SolverWorkspace* workspace, VectorXd* y, int* iterations,
@@ -168,8 +172,17 @@ NewtonReport solve_increment(Model& model, double t, const SteppingOptions& opti
   LinearSolver* linear_solver = &workspace->linear_solver;
   const ModelProblem static_problem(model, t, {}, &workspace->assembler, options.timings);
   VectorXd trial = *y;
-  NewtonReport report = solve_static(static_problem, options, linear_solver, &trial);
-  *iterations += report.iterations;
+  model.restart_increment();
+  // Plain Newton has no trial iterates at which the terms' filters (contact pairs) could
+  // admit: they do so at its solution, and while they admit, it is solved again from there.
+  NewtonReport report;
+  for (int round = 0;; ++round) {
+    report = solve_static(static_problem, options, linear_solver, &trial);
+    *iterations += report.iterations;
+    if (!report.converged() || round >= max_admission_rounds ||
+        !model.update_iterate(model.full_state(trial, t)))
+      break;
+  }
   if (report.converged()) *y = trial;
   return report;
 }

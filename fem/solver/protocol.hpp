@@ -8,7 +8,9 @@
 // static equilibrium (residual with inertia removed below tolerance). History-dependent
 // terms (the contact pair filter) are updated to each accepted state, for the next one;
 // within an increment the pseudo-transient loop lets them follow its iterates
-// (EnergyTerm::update_iterate: the contact admits pairs that come to face each other).
+// (EnergyTerm::update_iterate: the contact admits pairs that come to face each other), and
+// plain Newton its solution, from which it is solved again while they admit (up to 10
+// times).
 #pragma once
 
 #include <functional>

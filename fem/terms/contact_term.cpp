@@ -292,14 +292,14 @@ void ContactTerm::for_each_partner_within(const std::vector<Vec3>& y,
 }
 
 void ContactTerm::update_state(const VectorXd& x) {
-  std::vector<Vec3> positions = gauss_point_positions(x);
-  for (const Vec3& p : positions) VP_CHECK(p.allFinite(), "accepted state is not finite");
-  accepted_positions_ = std::move(positions);
-  accepted_normals_ = gauss_point_normals(x);
-  admitted_partners_.assign(accepted_positions_.size(), {});
+  const std::vector<Vec3> y = gauss_point_positions(x);
+  for (const Vec3& p : y) VP_CHECK(p.allFinite(), "accepted state is not finite");
+  if (!candidates_.covers(y)) rebuild_candidates(y);
+  element_partners_.assign(elements_.size(), {});
   admitted_log_.clear();
-  admitted_before_last_ = 0;
-  if (!candidates_.covers(accepted_positions_)) rebuild_candidates(accepted_positions_);
+  admit_facing_pairs(y, gauss_point_normals(x));
+  accepted_admissions_ = admitted_log_.size();
+  admitted_before_last_ = accepted_admissions_;
 }
 
 bool ContactTerm::update_iterate(const VectorXd& x) {
@@ -307,33 +307,37 @@ bool ContactTerm::update_iterate(const VectorXd& x) {
   admitted_before_last_ = admitted_log_.size();
   for (const Vec3& p : y)
     if (!p.allFinite()) return false;
-  const std::vector<Vec3> normals = gauss_point_normals(x);
-  const double r_out = potential_.parameters().r_out;
   if (!candidates_.covers(y)) rebuild_candidates(y);
+  admit_facing_pairs(y, gauss_point_normals(x));
+  return admitted_log_.size() > admitted_before_last_;
+}
+
+void ContactTerm::admit_facing_pairs(const std::vector<Vec3>& y, const std::vector<Vec3>& normals) {
+  const double r_out = potential_.parameters().r_out;
   const std::optional<SpatialHash> hash = hash_unless_listed(y, r_out);  // list off
   const int n = static_cast<int>(y.size());
   for (int i = 0; i < n; ++i)
     for_each_partner_within(y, hash, i, r_out, [&](int j, double) {
-      if (j <= i || passes_filter(i, j)) return;
-      if (!faces(y[i] - y[j], normals[i], normals[j])) return;
-      admitted_partners_[i].push_back(j);
-      admitted_partners_[j].push_back(i);
-      admitted_log_.emplace_back(i, j);
+      if (j <= i) return;
+      const int a = point_element_[i], b = point_element_[j];
+      if (elements_admitted(a, b) || !faces(y[i] - y[j], normals[i], normals[j])) return;
+      element_partners_[a].push_back(b);
+      element_partners_[b].push_back(a);
+      admitted_log_.emplace_back(a, b);
     });
-  return admitted_log_.size() > admitted_before_last_;
 }
 
 void ContactTerm::revert_iterate() {
   while (admitted_log_.size() > admitted_before_last_) {
-    const auto [i, j] = admitted_log_.back();
-    admitted_partners_[i].pop_back();
-    admitted_partners_[j].pop_back();
+    const auto [a, b] = admitted_log_.back();
+    element_partners_[a].pop_back();
+    element_partners_[b].pop_back();
     admitted_log_.pop_back();
   }
 }
 
 void ContactTerm::restart_increment() {
-  admitted_before_last_ = 0;
+  admitted_before_last_ = accepted_admissions_;
   revert_iterate();
 }
 
@@ -364,12 +368,13 @@ bool ContactTerm::faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const {
   return r > 0.0 && std::abs(d.dot(n_i)) >= bound && std::abs(d.dot(n_j)) >= bound;
 }
 
+bool ContactTerm::elements_admitted(int a, int b) const {
+  const std::vector<int>& partners = element_partners_[a];
+  return std::find(partners.begin(), partners.end(), b) != partners.end();
+}
+
 bool ContactTerm::passes_filter(int i, int j) const {
-  if (faces(accepted_positions_[i] - accepted_positions_[j], accepted_normals_[i],
-            accepted_normals_[j]))
-    return true;
-  const std::vector<int>& extra = admitted_partners_[i];
-  return std::find(extra.begin(), extra.end(), j) != extra.end();
+  return elements_admitted(point_element_[i], point_element_[j]);
 }
 
 bool ContactTerm::admissible(int i, int j) const {

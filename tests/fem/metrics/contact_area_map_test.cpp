@@ -73,14 +73,21 @@ TEST(ContactAreaMap, HalfPressureThresholdGivesTheOverlap) {
   EXPECT_NEAR(r.area_cm2, r.area_mm2 / 100.0, 1e-15);
   EXPECT_NEAR(r.area_mm2, r.surface_area_mm2[0] + r.surface_area_mm2[1], 1e-12);
   // Contact map: an upper element in the middle of the overlap is fully in contact, with
-  // about the parallel-sheet pressure; one 1 mm past the lower sheet's edge is not.
+  // about the parallel-sheet pressure; one 1 mm past the lower sheet's edge is not. The
+  // pressure lies between that of the w_tol cut and that of every pair within R_out: the
+  // normal test admits element pairs, so pairs of points just past the cone count when
+  // another pair of their elements faces (rule 4 of contact_term.hpp).
   auto upper_element_at = [&](double px, double py) {
     const int i = static_cast<int>((px - 2.0) / kCell), j = static_cast<int>(py / kCell);
     return sheets.upper[j * 40 + i];
   };
   const int inside = upper_element_at(3.05, 1.55), outside = upper_element_at(5.05, 1.55);
   EXPECT_EQ(r.element_contact_fraction[inside], 1.0);
-  EXPECT_NEAR(r.element_pressure_kpa[inside] / (2e3 * options.pressure_threshold), 1.0, 0.02);
+  const double uncut = 2.0 * std::numbers::pi * d * term.potential().radial(d).value;
+  const double pressure_ratio = r.element_pressure_kpa[inside] / (2e3 * options.pressure_threshold);
+  EXPECT_GT(pressure_ratio, 1.0 - 0.02);
+  EXPECT_LT(pressure_ratio, uncut / (2.0 * options.pressure_threshold) + 0.02);
+  EXPECT_GT(uncut / (2.0 * options.pressure_threshold), 1.03);  // the two bounds differ
   EXPECT_EQ(r.element_contact_fraction[outside], 0.0);
   EXPECT_EQ(r.element_pressure_kpa[outside], 0.0);
 }

@@ -352,12 +352,90 @@ TEST(ContactSheets, CandidateListHoldsPairsThatBothCloseInByTheSkin) {
   for (int node = 0; node < sheets.upper_first_node; ++node) x[3 * node + 2] += move;
   ASSERT_LT(start - 2.0 * move, parameters.r_out);
   ASSERT_TRUE(listed.candidates_cover(x));
+  // x0 is beyond R_out, so the element pairs come from an iterate at x (rule 4).
+  EXPECT_TRUE(listed.update_iterate(x));
+  EXPECT_TRUE(hashed.update_iterate(x));
   const Evaluation a = evaluate_all(listed, x), b = evaluate_all(hashed, x);
   EXPECT_GT(b.value, 0.0);
   EXPECT_NEAR(a.value, b.value, 1e-13 * b.value);
   EXPECT_LT((a.gradient - b.gradient).norm(), 1e-13 * b.gradient.norm());
   // The straight step there from x0 is limited the same way.
   EXPECT_EQ(listed.max_step(x0, x), hashed.max_step(x0, x));
+}
+
+TEST(ContactSheets, ElementPairsCountTheirObliquePairsToo) {
+  // One quad per sheet, 0.6 mm square, the upper one 0.25 mm above and shifted 0.4 mm
+  // along x. Pairs of points 0.33-0.43 mm apart along the sheets are within R_out but
+  // outside the w_tol cone (|d^ . n| < 0.6), while points near the overlap's middle face
+  // each other. So the element pair is admitted, and every pair of its points in range
+  // counts (rule 4), the oblique ones too.
+  const double h = 0.6, gap = 0.25, shift = 0.4;
+  Mesh mesh;
+  const std::vector<int> lower = test::append_sheet(&mesh, Vec3(-0.5 * h, -0.5 * h, 0.0),
+                                                    Vec3(h, 0, 0), Vec3(0, h, 0), 1, 1, false);
+  const int upper_first_node = mesh.node_count();
+  const std::vector<int> upper = test::append_sheet(&mesh, Vec3(-0.5 * h, -0.5 * h, 5.0),
+                                                    Vec3(h, 0, 0), Vec3(0, h, 0), 1, 1, false);
+  VectorXd x = mesh.reference_positions();
+  for (int node = upper_first_node; node < mesh.node_count(); ++node) {
+    x[3 * node] += shift;
+    x[3 * node + 2] = gap;
+  }
+  const ContactParameters parameters;
+  ContactTerm term(mesh, {lower, upper}, false, parameters);
+  term.update_state(x);
+  const std::vector<Vec3> y = term.gauss_point_positions(x);
+  const std::vector<ContactGaussPoint>& points = term.gauss_points();
+  double all_in_range = 0.0, facing_only = 0.0;
+  int in_range = 0, oblique = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      if (points[i].surface != 0 || points[j].surface != 1) continue;
+      const Vec3 d = y[i] - y[j];
+      const double r = d.norm();
+      if (r >= parameters.r_out) continue;
+      const double e = points[i].weight * points[j].weight * term.potential().radial(r).value;
+      all_in_range += e;
+      ++in_range;
+      if (std::abs(d.z()) / r >= parameters.w_tol)
+        facing_only += e;
+      else
+        ++oblique;
+      EXPECT_TRUE(term.admissible_pair(static_cast<int>(i), static_cast<int>(j)));
+    }
+  EXPECT_GT(oblique, 0);
+  EXPECT_GT(all_in_range, 1.001 * facing_only);  // the oblique pairs add ~0.8 %
+  EXPECT_NEAR(term.evaluate(x, nullptr, nullptr), all_in_range, 1e-12 * all_in_range);
+  EXPECT_EQ(term.active_pairs(x).size(), static_cast<std::size_t>(in_range));
+}
+
+TEST(ContactSheets, ElementPairsAreAdmittedWithinRout) {
+  const TwoSheets sheets(4, 2.0, false);
+  const ContactParameters parameters;
+  ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+  const VectorXd near = sheets.state(0.3);
+  const double closed = [&] {
+    ContactTerm accepted(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+    accepted.update_state(near);
+    return accepted.evaluate(near, nullptr, nullptr);
+  }();
+  ASSERT_GT(closed, 0.0);
+  // Accepted just within R_out: the points nearly above one another face within range, so
+  // some element pairs are admitted; an iterate at the near state admits the rest.
+  term.update_state(sheets.state(0.95 * parameters.r_out));
+  const double some = term.evaluate(near, nullptr, nullptr);
+  EXPECT_GT(some, 0.0);
+  EXPECT_LT(some, closed);
+  EXPECT_TRUE(term.update_iterate(near));
+  EXPECT_NEAR(term.evaluate(near, nullptr, nullptr), closed, 1e-12 * closed);
+  // Accepted beyond it: nothing is admitted until an iterate within R_out.
+  term.update_state(sheets.state(1.05 * parameters.r_out));
+  EXPECT_EQ(term.evaluate(near, nullptr, nullptr), 0.0);
+  EXPECT_FALSE(term.update_iterate(sheets.state(1.02 * parameters.r_out)));
+  EXPECT_TRUE(term.update_iterate(near));
+  EXPECT_NEAR(term.evaluate(near, nullptr, nullptr), closed, 1e-12 * closed);
+  term.restart_increment();
+  EXPECT_EQ(term.evaluate(near, nullptr, nullptr), 0.0);
 }
 
 }  // namespace

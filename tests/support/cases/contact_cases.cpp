@@ -88,11 +88,18 @@ TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upp
   const fem::ContactParameters& p = term->potential().parameters();
   // One element per sheet has fewer pairs: sit a little inside R_in so some are.
   const double near = cells == 1 ? 0.14 : 0.2;
-  for (auto [separation, radius] : {std::pair{near, p.r_in}, std::pair{0.42, p.r_out}}) {
-    fem::VectorXd base = mesh->reference_positions();
+  const auto lowered = [&](double separation) {
+    fem::VectorXd x = mesh->reference_positions();
     for (int node = upper_first_node; node < mesh->node_count(); ++node)
-      base[3 * node + 2] = separation;
-    c.states.push_back(perturbed(*term, base, 0.04, &rng));
+      x[3 * node + 2] = separation;
+    return x;
+  };
+  // Element pairs are admitted within R_out (3 mm apart, none are): accept the near state
+  // and admit those of the far one as an iterate would, so both states see the union.
+  term->update_state(lowered(near));
+  term->update_iterate(lowered(0.42));
+  for (auto [separation, radius] : {std::pair{near, p.r_in}, std::pair{0.42, p.r_out}}) {
+    c.states.push_back(perturbed(*term, lowered(separation), 0.04, &rng));
     if (!straddles(*term, c.states.back(), radius))
       throw std::logic_error("contact_cases: " + name + " state does not straddle a radius");
   }
