@@ -7,6 +7,7 @@
 //                           [--increment DT] [--rounds N] [--log on] [--log-every N] [--out DIR]
 //                           [--samples N] [--set "generator_key = value"]...
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
+//                           [--pairs points|elements]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -18,6 +19,7 @@
 // --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
 // closure and prints those two for a saved state of the same valve and mesh (or, with
 // FILE = reference, for the open reference).
+// --pairs sets the contact pair selection ([contact] pairs, docs/scenario.md).
 #include <omp.h>
 
 #include <algorithm>
@@ -210,7 +212,7 @@ int main(int argc, char** argv) {
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
   int rounds = -1, log_every = 50, samples = 1;
   bool log = false;
-  std::string out, settings, save_state, load_state;
+  std::string out, settings, save_state, load_state, pairs;
   bool roa_variants = false;
   bool fold_map = false;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -229,6 +231,7 @@ int main(int argc, char** argv) {
     if (key == "--load-state") load_state = value;
     if (key == "--roa-variants") roa_variants = value == "on";
     if (key == "--fold-map") fold_map = value == "on";
+    if (key == "--pairs") pairs = value;
   }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
@@ -236,6 +239,7 @@ int main(int argc, char** argv) {
                          std::to_string(mesh_size) + "\n" + settings,
                      "bench_closure.toml");
   if (damping >= 0.0) scenario.solver.mass_damping = damping;
+  if (!pairs.empty()) scenario.contact.pairs = pairs;
   if (increment > 0.0) scenario.steps.back().initial_increment = increment;
   const auto start = std::chrono::steady_clock::now();
   const ValveModel valve = load_valve(scenario);

@@ -82,6 +82,7 @@ struct ContactSpec {
   double r_out = 0.5;     ///< R_out [mm]
   double w_tol = 0.6;     ///< normal tolerance [-]
   int quadrature = 0;     ///< contact Gauss points per direction on quads (0 = automatic, 2-4)
+  std::string pairs = "points";  ///< pair selection: "points" or "elements" (ContactTerm rule 4)
   /// The surface barrier (fem/terms/surface_barrier.hpp; not in the published method) that
   /// keeps the triangulated leaflet surfaces from crossing, over the contact surfaces' shells.
   bool barrier = true;

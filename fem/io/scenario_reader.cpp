@@ -136,6 +136,9 @@ ContactSpec read_contact(const TomlTableReader& table) {
                                    " is out of range: 0 (automatic), 2, 3 or 4");
     contact.quadrature = static_cast<int>(*order);
   }
+  contact.pairs = table.string("pairs").value_or(contact.pairs);
+  if (contact.pairs != "points" && contact.pairs != "elements")
+    table.fail("pairs", "\"" + contact.pairs + "\" is not \"points\" or \"elements\"");
   contact.barrier = table.boolean("barrier").value_or(contact.barrier);
   contact.barrier_distance =
       table.real_in("barrier_distance", contact.barrier_distance, positive, "> 0 [mm]");
@@ -483,7 +486,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   if (const toml::table* table = root.table("contact"))
     scenario.contact = read_contact(TomlTableReader(
         *table, "contact", file_name,
-        {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol",
+        {"enabled", "surfaces", "self_contact", "k_c", "p", "r_in", "r_out", "w_tol", "pairs",
          "quadrature", "barrier", "barrier_distance", "barrier_stiffness"}));
 
   std::vector<const toml::table*> anchor_tables = root.tables("anchor");

@@ -108,6 +108,8 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
     parameters.r_out = c.r_out;
     parameters.w_tol = c.w_tol;
     parameters.quadrature = c.quadrature;
+    parameters.selection =
+        c.pairs == "elements" ? ContactPairSelection::elements : ContactPairSelection::points;
     std::vector<std::vector<int>> surfaces;
     if (c.surfaces.empty()) surfaces.push_back(all_indices(mesh.shells.size()));
     for (const auto& name : c.surfaces) surfaces.push_back(mesh.shell_sets.at(name));

@@ -36,6 +36,10 @@
 namespace valveplan::fem {
 
 /// Parameters of the contact potential (DESIGN.md §2 defaults). Units: mm, N.
+/// How contact pairs are selected (rule 4 of ContactTerm): each pair of Gauss points by
+/// itself, or per element pair as FEBio's FEContactPotential does.
+enum class ContactPairSelection { points, elements };
+
 struct ContactParameters {
   double k_c = 1.3e-4;  ///< potential scale [N] (paper's k_c = 2 times the scale 6.5e-5 N)
   double p = 4.0;       ///< exponent of the near-field barrier [-], > 1
@@ -53,6 +57,10 @@ struct ContactParameters {
   /// (ContactTerm; on 1 mm elements the 2 x 2 rule gets the traction between parallel
   /// sheets wrong by up to ~100 %). Default 0.
   int quadrature = 0;
+  /// Pair selection (see ContactTerm, rule 4). Default points: elements takes ~20 % fewer
+  /// closure steps but moves the dilated valve's CA by +12 % from the 1 mm to the 0.75 mm
+  /// mesh (README, "Contact pairs by element").
+  ContactPairSelection selection = ContactPairSelection::points;
 
   /// Throws ConfigError naming the key ("contact.k_c", ...) and the allowed range.
   void validate() const;

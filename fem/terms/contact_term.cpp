@@ -118,7 +118,10 @@ void add_block(int row_node, int column_node, const Mat3& block, Triplets* tripl
 
 ContactTerm::ContactTerm(const Mesh& mesh, const std::vector<std::vector<int>>& surfaces,
                          bool self_contact, const ContactParameters& parameters)
-    : potential_(parameters), self_contact_(self_contact), mesh_node_count_(mesh.node_count()) {
+    : potential_(parameters),
+      selection_(parameters.selection),
+      self_contact_(self_contact),
+      mesh_node_count_(mesh.node_count()) {
   std::set<int> seen;
   for (int s = 0; s < static_cast<int>(surfaces.size()); ++s) {
     for (int shell : surfaces[s]) {
@@ -292,12 +295,15 @@ void ContactTerm::for_each_partner_within(const std::vector<Vec3>& y,
 }
 
 void ContactTerm::update_state(const VectorXd& x) {
-  const std::vector<Vec3> y = gauss_point_positions(x);
+  std::vector<Vec3> y = gauss_point_positions(x);
   for (const Vec3& p : y) VP_CHECK(p.allFinite(), "accepted state is not finite");
   if (!candidates_.covers(y)) rebuild_candidates(y);
-  element_partners_.assign(elements_.size(), {});
+  accepted_normals_ = gauss_point_normals(x);
+  accepted_positions_ = std::move(y);
+  const bool elements = selection_ == ContactPairSelection::elements;
+  admitted_partners_.assign(elements ? elements_.size() : gauss_points_.size(), {});
   admitted_log_.clear();
-  admit_facing_pairs(y, gauss_point_normals(x));
+  if (elements) admit_facing_pairs(accepted_positions_, accepted_normals_);
   accepted_admissions_ = admitted_log_.size();
   admitted_before_last_ = accepted_admissions_;
 }
@@ -314,15 +320,15 @@ bool ContactTerm::update_iterate(const VectorXd& x) {
 
 void ContactTerm::admit_facing_pairs(const std::vector<Vec3>& y, const std::vector<Vec3>& normals) {
   const double r_out = potential_.parameters().r_out;
+  const bool elements = selection_ == ContactPairSelection::elements;
   const std::optional<SpatialHash> hash = hash_unless_listed(y, r_out);  // list off
   const int n = static_cast<int>(y.size());
   for (int i = 0; i < n; ++i)
     for_each_partner_within(y, hash, i, r_out, [&](int j, double) {
-      if (j <= i) return;
-      const int a = point_element_[i], b = point_element_[j];
-      if (elements_admitted(a, b) || !faces(y[i] - y[j], normals[i], normals[j])) return;
-      element_partners_[a].push_back(b);
-      element_partners_[b].push_back(a);
+      if (j <= i || passes_filter(i, j) || !faces(y[i] - y[j], normals[i], normals[j])) return;
+      const int a = elements ? point_element_[i] : i, b = elements ? point_element_[j] : j;
+      admitted_partners_[a].push_back(b);
+      admitted_partners_[b].push_back(a);
       admitted_log_.emplace_back(a, b);
     });
 }
@@ -330,8 +336,8 @@ void ContactTerm::admit_facing_pairs(const std::vector<Vec3>& y, const std::vect
 void ContactTerm::revert_iterate() {
   while (admitted_log_.size() > admitted_before_last_) {
     const auto [a, b] = admitted_log_.back();
-    element_partners_[a].pop_back();
-    element_partners_[b].pop_back();
+    admitted_partners_[a].pop_back();
+    admitted_partners_[b].pop_back();
     admitted_log_.pop_back();
   }
 }
@@ -368,13 +374,17 @@ bool ContactTerm::faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const {
   return r > 0.0 && std::abs(d.dot(n_i)) >= bound && std::abs(d.dot(n_j)) >= bound;
 }
 
-bool ContactTerm::elements_admitted(int a, int b) const {
-  const std::vector<int>& partners = element_partners_[a];
+bool ContactTerm::admitted(int a, int b) const {
+  const std::vector<int>& partners = admitted_partners_[a];
   return std::find(partners.begin(), partners.end(), b) != partners.end();
 }
 
 bool ContactTerm::passes_filter(int i, int j) const {
-  return elements_admitted(point_element_[i], point_element_[j]);
+  if (selection_ == ContactPairSelection::elements)
+    return admitted(point_element_[i], point_element_[j]);
+  return faces(accepted_positions_[i] - accepted_positions_[j], accepted_normals_[i],
+               accepted_normals_[j]) ||
+         admitted(i, j);
 }
 
 bool ContactTerm::admissible(int i, int j) const {

@@ -24,33 +24,42 @@
 //  2. both lie on one surface and self contact is off;
 //  3. their REFERENCE distance |X_i - X_j| is below the mesh size, taken per pair as the
 //     longer of the two elements' longest reference edges (neighbours on one surface);
-//  4. their elements are not an admitted ELEMENT PAIR. As FEBio's
-//     FEContactPotential::Update does, an element pair is admitted when some pair of its
-//     Gauss points lies within R_out, passes rules 1-3 and faces: |d^ . n_i| >= w_tol and
-//     |d^ . n_j| >= w_tol, d^ the unit pair direction and n the unit normals at that state
-//     (FEBio tests the primary point's normal alone; no surface is primary here, so both).
-//     Every pair of points of an admitted element pair that passes rules 1-3 then counts,
-//     oblique ones too.
-// Element pairs are admitted at the accepted state (update_state) and, for the rest of the
-// increment, at each trial iterate (update_iterate), one way: FEBio updates its element
-// pairs at every iteration (it also drops those no longer facing; one way, the filter
-// cannot cycle). A converged state is then an equilibrium whose filter holds every element
-// pair facing within R_out there (a static Newton solve, which has no trial iterates, is
-// solved again from its solution while that admits pairs: protocol.cpp). Within an
-// evaluation the filter is fixed (E is C^2 in x), and it changes only at iterates that
-// admit pairs (the pseudo-transient loop accepts such a step whatever its residual
-// growth); revert_iterate undoes the last call when the trial is rejected,
-// restart_increment all of them when the increment is retried.
-// Why element pairs. Judged on points alone (each pair of points facing by itself, the
-// rule until 2026-12-21, with the normals of the accepted state), the filter sat on the
-// cone's edge wherever sheets touched: at 0.3 mm apart, points 0.4 mm apart along the
-// sheets have |d^ . n| ~ 0.6. As the sheets slid, pairs crossed into the cone and were
-// admitted at almost every iterate of a closure (98 of 110 steps of the prolapse's
-// second increment), the residual jumping with them. An element pair is admitted once,
-// at its first facing pair of points. Measured (`valveplan-bench-closure --samples 3`, default
-// mesh): prolapse 215 / 276 / 320 pseudo-transient steps against 307 / 334 / 365, normal
-// 263 / 289 / 333 against 344 / 382 / 496; contact areas +8-10 % (the oblique pairs of
-// admitted elements now press too); ROA and S1 p95 within the path scatter.
+//  4. the normal test fails. A pair of points faces when |d^ . n_i| >= w_tol and
+//     |d^ . n_j| >= w_tol, d^ the unit pair direction and n the unit normals (FEBio tests
+//     the primary point's normal alone; no surface is primary here, so both). Two
+//     selections (ContactParameters::selection):
+//     - points (the default): the pair itself faces at the last ACCEPTED state
+//       (update_state; the reference configuration until the first call), whatever its
+//       distance, or was admitted at an iterate of the current increment (update_iterate:
+//       within R_out and facing there);
+//     - elements, as FEBio's FEContactPotential::Update: the two points' elements are an
+//       admitted element pair, i.e. some pair of their points passing rules 1-3 faced
+//       within R_out at the accepted state or at an iterate of the increment. Every pair of
+//       points of an admitted element pair then counts, oblique ones too.
+// Judged at the accepted state alone, the filter is a fixed function during an increment
+// (E is C^2 there, Newton sees no switch), but a pair that fails it there and comes to
+// face the other sheet within the increment (sheets millimetres apart and offset closing
+// to 0.3 mm) would be ignored by the energy and the step limit: the sheets closed in
+// unopposed. So the solver calls update_iterate at each trial iterate, which admits such
+// pairs for the rest of the increment, one way (refreshing both ways at every iterate
+// cycled: pairs at the cone's edge flipping; FEBio selects anew at every iteration);
+// revert_iterate undoes the last call when the trial is rejected, and restart_increment
+// all of them when the increment is retried. E then changes only at iterates that admit
+// pairs (the pseudo-transient loop accepts such a step whatever its residual growth). A
+// static Newton solve, which has no trial iterates, is solved again from its solution
+// while that admits pairs (protocol.cpp).
+// The two selections compared (2026-12-21). Point pairs sit on the cone's edge wherever
+// sheets touch: at 0.3 mm apart, points 0.4 mm apart along the sheets have |d^ . n| ~ 0.6,
+// so as the sheets slide, pairs cross into the cone and are admitted at almost every
+// iterate of a closure (98 of the 110 steps of the prolapse's second increment), the
+// residual jumping with them; an element pair is admitted once, at its first facing pair.
+// Element selection (`valveplan-bench-closure --samples 3`, default mesh): prolapse
+// 215 / 276 / 320 pseudo-transient steps against 307 / 334 / 365, normal 263 / 289 / 333
+// against 344 / 382 / 496, CA +8-10 % (the oblique pairs of admitted elements press too),
+// ROA and S1 p95 within the path scatter. But the dilated valve's CA, all of it in the
+// commissural folds, then changes by +11.6 % from the 1 mm to the 0.75 mm mesh (median of
+// three paths each; +5.1 % with point pairs), beyond the 10 % the mesh-convergence check
+// allows, so points stay the default.
 //
 // Assembly and threads: evaluate() runs OpenMP over surface elements (one thread below
 // 512 elements). Each element visits every admissible partner of its own Gauss points and
@@ -159,11 +168,11 @@ class ContactTerm final : public EnergyTerm {
   /// O(n^2) search; a few fast points only cost their own queries.
   double max_step(const VectorXd& x0, const VectorXd& x1) const override;
 
-  /// Admits the element pairs of the accepted state x (rule 4), dropping those of the
-  /// iterates before it.
+  /// Takes x as the accepted state of rule 4 (its positions and normals; with element
+  /// selection its element pairs), dropping the admissions of the iterates before it.
   void update_state(const VectorXd& x) override;
-  /// Admits for the rest of the increment the element pairs rule 4 admits at x; whether any
-  /// were new.
+  /// Admits for the rest of the increment the pairs (points or elements) that face within
+  /// R_out at x and did not pass rule 4; whether any were new.
   bool update_iterate(const VectorXd& x) override;
   void revert_iterate() override;
   void restart_increment() override;
@@ -180,7 +189,8 @@ class ContactTerm final : public EnergyTerm {
   /// Admissible pairs closer than R_out at state x, sorted by (first, second).
   std::vector<ContactPair> active_pairs(const VectorXd& x) const;
   /// Whether Gauss points i and j (indices into gauss_points()) pass exclusion rules 1-4
-  /// of the file comment with the element pairs admitted so far, whatever their distance.
+  /// of the file comment at the current accepted state and admissions, whatever their
+  /// distance.
   bool admissible_pair(int i, int j) const;
 
  private:
@@ -206,25 +216,31 @@ class ContactTerm final : public EnergyTerm {
   bool passes_exclusions(int i, int j) const;  ///< rules 1-3 (all but the normal test)
   /// The normal test for the pair direction d and the two points' unit normals.
   bool faces(const Vec3& d, const Vec3& n_i, const Vec3& n_j) const;
-  /// Rule 4: the two points' elements are an admitted element pair.
+  /// Rule 4 (either selection; see the file comment).
   bool passes_filter(int i, int j) const;
-  bool elements_admitted(int a, int b) const;  ///< a, b indices into elements_
-  /// Admits every element pair not yet admitted that has a pair of points within R_out at
-  /// positions y passing rules 1-3 and the normal test with these unit normals.
+  /// Whether units a and b (Gauss points, or with element selection elements) were
+  /// admitted as a pair.
+  bool admitted(int a, int b) const;
+  /// Admits every pair of units not yet passing rule 4 that has a pair of points within
+  /// R_out at positions y passing rules 1-3 and the normal test with these unit normals.
   void admit_facing_pairs(const std::vector<Vec3>& y, const std::vector<Vec3>& normals);
   void check_size(const VectorXd& x) const;
 
   ContactPotential potential_;
+  ContactPairSelection selection_;
   bool self_contact_;
   int mesh_node_count_;
   std::vector<Element> elements_;
   std::vector<int> point_element_;  ///< Gauss point -> index into elements_
   std::vector<PointShape> shapes_;  ///< per Gauss point
   std::vector<ContactGaussPoint> gauss_points_;
-  /// Per element (index into elements_), the elements it forms an admitted pair with: at
-  /// the accepted state, then at the iterates of this increment (appended in order).
-  std::vector<std::vector<int>> element_partners_;
-  std::vector<std::pair<int, int>> admitted_log_;  ///< element pairs (a, b) in admission order
+  std::vector<Vec3> accepted_positions_;  ///< at the last accepted state [mm]
+  std::vector<Vec3> accepted_normals_;    ///< unit, at the last accepted state
+  /// Per unit (Gauss point, or with element selection element: index into elements_), the
+  /// units it was admitted with: at the accepted state (elements only), then at the
+  /// iterates of this increment (appended in order).
+  std::vector<std::vector<int>> admitted_partners_;
+  std::vector<std::pair<int, int>> admitted_log_;  ///< unit pairs (a, b) in admission order
   std::size_t accepted_admissions_ = 0;            ///< of them, those of the accepted state
   std::size_t admitted_before_last_ = 0;           ///< admitted_log_ size before the last call
 

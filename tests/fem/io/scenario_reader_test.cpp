@@ -60,6 +60,7 @@ p = 3
 r_in = 0.1
 r_out = 0.4
 w_tol = 0.5
+pairs = "elements"
 barrier = false
 barrier_distance = 0.05
 barrier_stiffness = 0.2
@@ -136,6 +137,7 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
   EXPECT_DOUBLE_EQ(s.contact.r_in, 0.1);
   EXPECT_DOUBLE_EQ(s.contact.r_out, 0.4);
   EXPECT_DOUBLE_EQ(s.contact.w_tol, 0.5);
+  EXPECT_EQ(s.contact.pairs, "elements");
   EXPECT_FALSE(s.contact.barrier);
   EXPECT_DOUBLE_EQ(s.contact.barrier_distance, 0.05);
   EXPECT_DOUBLE_EQ(s.contact.barrier_stiffness, 0.2);
@@ -349,6 +351,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"WrongBooleanType", "[material]\nbending = 1\n", "material.bending",
                     "expected a boolean"},
         BadScenario{"WtolOutOfRange", "[contact]\nw_tol = 1.5\n", "contact.w_tol", "in [0, 1]"},
+        BadScenario{"UnknownPairSelection", "[contact]\npairs = \"nodes\"\n", "contact.pairs",
+                    "is not \"points\" or \"elements\""},
         BadScenario{"BarrierDistanceZero", "[contact]\nbarrier_distance = 0\n",
                     "contact.barrier_distance", "> 0"},
         BadScenario{"BarrierStiffnessNegative", "[contact]\nbarrier_stiffness = -1\n",

@@ -73,23 +73,45 @@ TEST(ContactAreaMap, HalfPressureThresholdGivesTheOverlap) {
   EXPECT_NEAR(r.area_cm2, r.area_mm2 / 100.0, 1e-15);
   EXPECT_NEAR(r.area_mm2, r.surface_area_mm2[0] + r.surface_area_mm2[1], 1e-12);
   // Contact map: an upper element in the middle of the overlap is fully in contact, with
-  // about the parallel-sheet pressure; one 1 mm past the lower sheet's edge is not. The
-  // pressure lies between that of the w_tol cut and that of every pair within R_out: the
-  // normal test admits element pairs, so pairs of points just past the cone count when
-  // another pair of their elements faces (rule 4 of contact_term.hpp).
+  // about the parallel-sheet pressure; one 1 mm past the lower sheet's edge is not.
   auto upper_element_at = [&](double px, double py) {
     const int i = static_cast<int>((px - 2.0) / kCell), j = static_cast<int>(py / kCell);
     return sheets.upper[j * 40 + i];
   };
   const int inside = upper_element_at(3.05, 1.55), outside = upper_element_at(5.05, 1.55);
   EXPECT_EQ(r.element_contact_fraction[inside], 1.0);
-  const double uncut = 2.0 * std::numbers::pi * d * term.potential().radial(d).value;
-  const double pressure_ratio = r.element_pressure_kpa[inside] / (2e3 * options.pressure_threshold);
-  EXPECT_GT(pressure_ratio, 1.0 - 0.02);
-  EXPECT_LT(pressure_ratio, uncut / (2.0 * options.pressure_threshold) + 0.02);
-  EXPECT_GT(uncut / (2.0 * options.pressure_threshold), 1.03);  // the two bounds differ
+  EXPECT_NEAR(r.element_pressure_kpa[inside] / (2e3 * options.pressure_threshold), 1.0, 0.02);
   EXPECT_EQ(r.element_contact_fraction[outside], 0.0);
   EXPECT_EQ(r.element_pressure_kpa[outside], 0.0);
+}
+
+TEST(ContactAreaMap, ElementPairsPressBetweenTheCutAndTheUncutSheets) {
+  // Selected by element pairs, pairs of points just past the w_tol cone count when another
+  // pair of their elements faces (ContactTerm rule 4): the pressure in the overlap lies
+  // between that of the cut and that of every pair within R_out.
+  const OverlappingSheets sheets;
+  ContactParameters parameters;
+  parameters.selection = ContactPairSelection::elements;
+  ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
+  const double d = 0.25;
+  const VectorXd x = sheets.state(d);
+  term.update_state(x);
+  const double cut = cut_parallel_pressure(term.potential(), d);
+  const double uncut = 2.0 * std::numbers::pi * d * term.potential().radial(d).value;
+  ASSERT_GT(uncut, 1.03 * cut);
+  ContactAreaOptions options;
+  options.pressure_threshold = 0.5 * cut;
+  const ContactAreaResult r = contact_area_map(sheets.mesh, term, x, options);
+  const auto upper_element_at = [&](double px, double py) {
+    const int i = static_cast<int>((px - 2.0) / kCell), j = static_cast<int>(py / kCell);
+    return sheets.upper[j * 40 + i];
+  };
+  const double pressure = 1e-3 * r.element_pressure_kpa[upper_element_at(3.05, 1.55)];
+  std::printf("element pairs: pressure %.3f kPa (cut %.3f, uncut %.3f)\n", 1e3 * pressure,
+              1e3 * cut, 1e3 * uncut);
+  EXPECT_GT(pressure, 1.01 * cut);
+  EXPECT_LT(pressure, 1.02 * uncut);
+  EXPECT_NEAR(r.surface_area_mm2[1] / 6.0, 1.0, 0.03);
 }
 
 TEST(ContactAreaMap, ZeroThresholdAddsTheRangeOfThePotential) {

@@ -69,10 +69,9 @@ void settle_from(double gap, ElementShape shape) {
     const StepOutcome outcome = run_step(*build.model, step, build.stepping, &workspace, &time, &y);
     ASSERT_TRUE(outcome.converged) << outcome.message;
     iterations += outcome.newton_iterations;
-    // The quadratic rate near the solution (the last Newton solve may be a one-step
-    // solve again after contact pairs were admitted at the previous one's solution).
+    // The quadratic rate near the solution.
     const auto& h = outcome.increments.back().newton.residual_history;
-    ASSERT_GE(h.size(), 2u);
+    ASSERT_GE(h.size(), 3u);
     const double tail = h[h.size() - 1] / h[h.size() - 2];
     EXPECT_LT(tail, 1e-2);
   }

@@ -352,9 +352,6 @@ TEST(ContactSheets, CandidateListHoldsPairsThatBothCloseInByTheSkin) {
   for (int node = 0; node < sheets.upper_first_node; ++node) x[3 * node + 2] += move;
   ASSERT_LT(start - 2.0 * move, parameters.r_out);
   ASSERT_TRUE(listed.candidates_cover(x));
-  // x0 is beyond R_out, so the element pairs come from an iterate at x (rule 4).
-  EXPECT_TRUE(listed.update_iterate(x));
-  EXPECT_TRUE(hashed.update_iterate(x));
   const Evaluation a = evaluate_all(listed, x), b = evaluate_all(hashed, x);
   EXPECT_GT(b.value, 0.0);
   EXPECT_NEAR(a.value, b.value, 1e-13 * b.value);
@@ -381,7 +378,8 @@ TEST(ContactSheets, ElementPairsCountTheirObliquePairsToo) {
     x[3 * node] += shift;
     x[3 * node + 2] = gap;
   }
-  const ContactParameters parameters;
+  ContactParameters parameters;
+  parameters.selection = ContactPairSelection::elements;
   ContactTerm term(mesh, {lower, upper}, false, parameters);
   term.update_state(x);
   const std::vector<Vec3> y = term.gauss_point_positions(x);
@@ -407,11 +405,17 @@ TEST(ContactSheets, ElementPairsCountTheirObliquePairsToo) {
   EXPECT_GT(all_in_range, 1.001 * facing_only);  // the oblique pairs add ~0.8 %
   EXPECT_NEAR(term.evaluate(x, nullptr, nullptr), all_in_range, 1e-12 * all_in_range);
   EXPECT_EQ(term.active_pairs(x).size(), static_cast<std::size_t>(in_range));
+  // Selected by points, only the facing pairs count.
+  ContactTerm by_points(mesh, {lower, upper}, false, ContactParameters{});
+  by_points.update_state(x);
+  EXPECT_NEAR(by_points.evaluate(x, nullptr, nullptr), facing_only, 1e-12 * facing_only);
+  EXPECT_EQ(by_points.active_pairs(x).size(), static_cast<std::size_t>(in_range - oblique));
 }
 
 TEST(ContactSheets, ElementPairsAreAdmittedWithinRout) {
   const TwoSheets sheets(4, 2.0, false);
-  const ContactParameters parameters;
+  ContactParameters parameters;
+  parameters.selection = ContactPairSelection::elements;
   ContactTerm term(sheets.mesh, {sheets.lower, sheets.upper}, false, parameters);
   const VectorXd near = sheets.state(0.3);
   const double closed = [&] {

@@ -68,7 +68,8 @@ fem::VectorXd perturbed(const fem::ContactTerm& term, const fem::VectorXd& base,
 /// both sides of R_in) and 0.42 mm (pairs on both sides of R_out); `quadrature` is the
 /// contact rule's order (ContactParameters::quadrature).
 TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upper_triangles,
-                         unsigned seed, int quadrature = 2, int cells = 2) {
+                         unsigned seed, int quadrature = 2, int cells = 2,
+                         fem::ContactPairSelection selection = fem::ContactPairSelection::points) {
   auto mesh = std::make_shared<fem::Mesh>();
   const std::vector<int> lower =
       append_sheet(mesh.get(), Vec3(-0.3, -0.3, 0.0), Vec3(0.6 / cells, 0.0, 0.0),
@@ -79,6 +80,7 @@ TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upp
                    Vec3(0.0, 0.6 / cells, 0.0), cells, cells, upper_triangles);
   fem::ContactParameters parameters;
   parameters.quadrature = quadrature;
+  parameters.selection = selection;
   auto term = std::make_shared<fem::ContactTerm>(*mesh, std::vector<std::vector<int>>{lower, upper},
                                                  false, parameters);
   std::mt19937 rng(seed);
@@ -94,8 +96,8 @@ TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upp
       x[3 * node + 2] = separation;
     return x;
   };
-  // Element pairs are admitted within R_out (3 mm apart, none are): accept the near state
-  // and admit those of the far one as an iterate would, so both states see the union.
+  // Accept the near state and admit the far one's pairs as an iterate would (element pairs
+  // are admitted within R_out only, and 3 mm apart none are), so both states see the union.
   term->update_state(lowered(near));
   term->update_iterate(lowered(0.42));
   for (auto [separation, radius] : {std::pair{near, p.r_in}, std::pair{0.42, p.r_out}}) {
@@ -136,6 +138,10 @@ std::vector<TermCase> contact_term_cases() {
   cases.push_back(two_sheets_case("contact_two_sheets_quad_order3", false, false, 15, 3, 1));
   cases.push_back(two_sheets_case("contact_two_sheets_tri_order3", true, true, 16, 3, 1));
   cases.push_back(folded_strip_case(14));
+  cases.push_back(two_sheets_case("contact_two_sheets_quad_element_pairs", false, false, 17, 2, 2,
+                                  fem::ContactPairSelection::elements));
+  cases.push_back(two_sheets_case("contact_two_sheets_tri_element_pairs", true, true, 18, 2, 2,
+                                  fem::ContactPairSelection::elements));
   return cases;
 }
 
