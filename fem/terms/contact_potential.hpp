@@ -35,11 +35,11 @@
 
 namespace valveplan::fem {
 
-/// Parameters of the contact potential (DESIGN.md §2 defaults). Units: mm, N.
 /// How contact pairs are selected (rule 4 of ContactTerm): each pair of Gauss points by
 /// itself, or per element pair as FEBio's FEContactPotential does.
 enum class ContactPairSelection { points, elements };
 
+/// Parameters of the contact potential (DESIGN.md §2 defaults). Units: mm, N.
 struct ContactParameters {
   double k_c = 1.3e-4;  ///< potential scale [N] (paper's k_c = 2 times the scale 6.5e-5 N)
   double p = 4.0;       ///< exponent of the near-field barrier [-], > 1

@@ -96,10 +96,13 @@ TermCase two_sheets_case(const std::string& name, bool lower_triangles, bool upp
       x[3 * node + 2] = separation;
     return x;
   };
-  // Accept the near state and admit the far one's pairs as an iterate would (element pairs
-  // are admitted within R_out only, and 3 mm apart none are), so both states see the union.
-  term->update_state(lowered(near));
-  term->update_iterate(lowered(0.42));
+  // Element pairs are admitted within R_out only, and 3 mm apart (the reference, the
+  // accepted state of point pairs, which all face there) none are: accept the near state
+  // and admit the far one's pairs as an iterate would, so both states see the union.
+  if (selection == fem::ContactPairSelection::elements) {
+    term->update_state(lowered(near));
+    term->update_iterate(lowered(0.42));
+  }
   for (auto [separation, radius] : {std::pair{near, p.r_in}, std::pair{0.42, p.r_out}}) {
     c.states.push_back(perturbed(*term, lowered(separation), 0.04, &rng));
     if (!straddles(*term, c.states.back(), radius))
