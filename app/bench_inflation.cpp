@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/core/shape_meshes.hpp"
 #include "fem/solver/model_builder.hpp"
@@ -88,8 +89,8 @@ std::vector<int> parse_list(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // As the valveplan program: one thread unless OMP_NUM_THREADS is set (see app/main.cpp).
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+  // As the valveplan program (app/process_settings.hpp).
+  valveplan::app::apply_process_settings();
   std::vector<int> divisions{10, 20, 41};  // 1,200 / 4,800 / 20,172 quads
   std::vector<ElementShape> shapes{ElementShape::quad};
   double damping = 0.0, increment = 1.0;

@@ -4,13 +4,10 @@
 // machines, OpenMP and BLAS threads inside one run were measured 3-8x slower as soon as
 // anything else ran (busy-waiting threads); parallelism comes from running cases
 // concurrently (batches), each single-threaded.
-#include <omp.h>
-
-#include <cstdlib>
-
 #include "app/cli.hpp"
+#include "app/process_settings.hpp"
 
 int main(int argc, char** argv) {
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+  valveplan::app::apply_process_settings();
   return valveplan::app::run_cli(argc, argv);
 }

@@ -4,6 +4,10 @@
 # (OMP_NUM_THREADS=1): oversubscribed OpenMP/BLAS threads spin and slow everything down.
 file(GLOB_RECURSE VALVEPLAN_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+# test_main.cpp is each executable's main(), with the programs' process settings.
+list(FILTER VALVEPLAN_TEST_SUPPORT_SOURCES EXCLUDE REGEX ".*/test_main\\.cpp$")
+add_library(valveplan_test_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
+target_link_libraries(valveplan_test_main PRIVATE valveplan::app GTest::gtest valveplan_warnings)
 add_library(valveplan_test_support STATIC ${VALVEPLAN_TEST_SUPPORT_SOURCES})
 target_include_directories(valveplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(valveplan_test_support PUBLIC valveplan::fem GTest::gtest
@@ -17,7 +21,7 @@ file(GLOB_RECURSE VALVEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 foreach(src ${VALVEPLAN_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE valveplan_test_support valveplan::app GTest::gtest_main
+  target_link_libraries(${name} PRIVATE valveplan_test_main valveplan_test_support valveplan::app
                         valveplan_warnings)
   add_dependencies(${name} valveplan)
   if(name MATCHES "_slow_test$")
