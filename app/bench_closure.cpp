@@ -7,7 +7,7 @@
 //                           [--increment DT] [--rounds N] [--log on] [--log-every N] [--out DIR]
 //                           [--samples N] [--set "generator_key = value"]...
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
-//                           [--pairs points|elements]
+//                           [--pairs points|elements] [--held-factor N]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -19,7 +19,9 @@
 // --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
 // closure and prints those two for a saved state of the same valve and mesh (or, with
 // FILE = reference, for the open reference).
-// --pairs sets the contact pair selection ([contact] pairs, docs/scenario.md).
+// --pairs sets the contact pair selection ([contact] pairs, docs/scenario.md);
+// --held-factor N the GMRES iterations a step may spend with the held factorization
+// ([solver] held_factor_iterations).
 #include <omp.h>
 
 #include <algorithm>
@@ -32,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
@@ -207,10 +210,10 @@ void print_roa_variants(const ValveModel& valve, const Scenario& scenario, const
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+  valveplan::app::apply_process_settings();
   std::string valve_name = "builtin:prolapse";
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
-  int rounds = -1, log_every = 50, samples = 1;
+  int rounds = -1, log_every = 50, samples = 1, held_factor = -1;
   bool log = false;
   std::string out, settings, save_state, load_state, pairs;
   bool roa_variants = false;
@@ -232,6 +235,7 @@ int main(int argc, char** argv) {
     if (key == "--roa-variants") roa_variants = value == "on";
     if (key == "--fold-map") fold_map = value == "on";
     if (key == "--pairs") pairs = value;
+    if (key == "--held-factor") held_factor = std::stoi(value);
   }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
@@ -240,6 +244,7 @@ int main(int argc, char** argv) {
                      "bench_closure.toml");
   if (damping >= 0.0) scenario.solver.mass_damping = damping;
   if (!pairs.empty()) scenario.contact.pairs = pairs;
+  if (held_factor >= 0) scenario.solver.held_factor_iterations = held_factor;
   if (increment > 0.0) scenario.steps.back().initial_increment = increment;
   const auto start = std::chrono::steady_clock::now();
   const ValveModel valve = load_valve(scenario);

@@ -105,6 +105,10 @@ struct SolverSpec {
   int max_iterations = 30;           ///< Newton iterations per increment
   double mass_damping = 0.0;         ///< rho/dt^2 scale of the pseudo-inertia [N/mm^3]; 0 = off
   int max_damped_steps = 300;        ///< pseudo-transient steps per increment before a cut-back
+  /// GMRES iterations a pseudo-transient step may spend with the held (earlier)
+  /// factorization before factorizing its own (SteppingOptions::held_factor_iterations);
+  /// 0 = factorize every step. Acts only with mass_damping > 0.
+  int held_factor_iterations = 40;
   /// Trust radius of a pseudo-transient step [mm] (SteppingOptions::step_trust_radius);
   /// unset: 0 (none), or for valves valve_trust_radius_edges x the median shell edge.
   std::optional<double> step_trust_radius;

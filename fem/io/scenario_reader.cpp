@@ -228,6 +228,12 @@ SolverSpec read_solver(const TomlTableReader& table, SolverSpec solver) {
                                            " is out of range: must be in [1, 10000]");
     solver.max_damped_steps = static_cast<int>(*rounds);
   }
+  if (const std::optional<long long> held = table.integer("held_factor_iterations")) {
+    if (*held < 0 || *held > 1000)
+      table.fail("held_factor_iterations",
+                 "value " + std::to_string(*held) + " is out of range: must be in [0, 1000]");
+    solver.held_factor_iterations = static_cast<int>(*held);
+  }
   if (table.has("step_trust_radius"))
     solver.step_trust_radius = table.real_in("step_trust_radius", 0.0, non_negative, ">= 0 [mm]");
   return solver;
@@ -513,11 +519,11 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   }
 
   if (const toml::table* table = root.table("solver"))
-    scenario.solver =
-        read_solver(TomlTableReader(*table, "solver", file_name,
-                                    {"residual_tolerance", "max_iterations", "mass_damping",
-                                     "max_damped_steps", "step_trust_radius"}),
-                    scenario.solver);
+    scenario.solver = read_solver(
+        TomlTableReader(*table, "solver", file_name,
+                        {"residual_tolerance", "max_iterations", "mass_damping", "max_damped_steps",
+                         "held_factor_iterations", "step_trust_radius"}),
+        scenario.solver);
 
   if (const toml::table* table = root.table("metrics"))
     scenario.metrics = read_metrics(

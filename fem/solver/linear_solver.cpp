@@ -303,16 +303,17 @@ struct LinearSolver::Impl {
 
   VectorXd precondition(const VectorXd& v) const { return cholesky.solve(v); }
 
-  // Right-preconditioned restarted GMRES on `matrix` with the Cholesky preconditioner.
-  // Returns iterations, or -1 when not converged.
-  int gmres(const VectorXd& b, VectorXd* x, double tolerance) const {
+  // Right-preconditioned restarted GMRES on `a` with the Cholesky preconditioner, at most
+  // max_iterations. Returns iterations, or -1 when not converged.
+  int gmres(const SparseMatrix& a, const VectorXd& b, VectorXd* x, double tolerance,
+            int max_iterations) const {
     const int n = static_cast<int>(b.size());
     const int restart = 40;
     const double b_norm = std::max(b.norm(), 1e-300);
     *x = precondition(b);
     int total = 0;
-    while (total < options.gmres_max_iterations) {
-      VectorXd r = b - matrix * (*x);
+    while (total < max_iterations) {
+      VectorXd r = b - a * (*x);
       double beta = r.norm();
       if (beta <= tolerance * b_norm) return total;
       Eigen::MatrixXd v(n, restart + 1), z(n, restart);
@@ -322,9 +323,9 @@ struct LinearSolver::Impl {
       v.col(0) = r / beta;
       g[0] = beta;
       int k = 0;
-      for (; k < restart && total < options.gmres_max_iterations; ++k, ++total) {
+      for (; k < restart && total < max_iterations; ++k, ++total) {
         z.col(k) = precondition(v.col(k));
-        VectorXd w = matrix * z.col(k);
+        VectorXd w = a * z.col(k);
         for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
           h(i, k) = w.dot(v.col(i));
           w -= h(i, k) * v.col(i);
@@ -353,8 +354,18 @@ struct LinearSolver::Impl {
           h.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
       *x += z.leftCols(k) * y;
     }
-    const double final_residual = (b - matrix * (*x)).norm();
+    const double final_residual = (b - a * (*x)).norm();
     return final_residual <= 1e3 * tolerance * b_norm ? total : -1;
+  }
+  // gmres(), counted in the timings (a solve and its iterations).
+  int counted_gmres(const SparseMatrix& a, const VectorXd& b, VectorXd* x, double tolerance,
+                    int max_iterations) const {
+    const int iterations = gmres(a, b, x, tolerance, max_iterations);
+    if (timings) {
+      ++timings->gmres_solves;
+      timings->gmres_iterations += std::max(iterations, 0);
+    }
+    return iterations;
   }
 };
 
@@ -384,6 +395,13 @@ void account(Timings* timings, double Timings::*field,
     timings->*field +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+// Adds the time of its scope to the timings' solve seconds (when accounting is on).
+struct SolveAccount {
+  Timings* timings;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  ~SolveAccount() { account(timings, &Timings::solve_seconds, start); }
+};
 }  // namespace
 
 LinearSolveReport LinearSolver::factorize(const SparseMatrix& matrix, bool symmetric_hint,
@@ -505,11 +523,7 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
                                       double relative_tolerance) const {
   const Impl& s = *impl_;
   VP_CHECK(s.factored, "solve() before a successful factorize()");
-  struct Account {
-    Timings* timings;
-    std::chrono::steady_clock::time_point start;
-    ~Account() { account(timings, &Timings::solve_seconds, start); }
-  } accounting{s.timings, std::chrono::steady_clock::now()};
+  const SolveAccount accounting{s.timings};
   const ThreadSettingScope thread_setting;
   LinearSolveReport report;
   report.shift = s.shift;
@@ -528,12 +542,9 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
   const double tolerance = relative_tolerance > 0.0
                                ? std::max(relative_tolerance, s.options.gmres_tolerance)
                                : s.options.gmres_tolerance;
-  const int iterations = s.gmres(rhs, solution, tolerance);
+  const int iterations =
+      s.counted_gmres(s.matrix, rhs, solution, tolerance, s.options.gmres_max_iterations);
   report.gmres_iterations = iterations;
-  if (s.timings) {
-    ++s.timings->gmres_solves;
-    s.timings->gmres_iterations += std::max(iterations, 0);
-  }
   if (iterations >= 0) {
     report.ok = true;
     return report;
@@ -548,6 +559,26 @@ LinearSolveReport LinearSolver::solve(const VectorXd& rhs, VectorXd* solution,
   } else {
     report.message = "GMRES did not converge and UMFPACK failed";
   }
+  return report;
+}
+
+LinearSolveReport LinearSolver::solve_with_held_factor(const SparseMatrix& matrix,
+                                                       const VectorXd& rhs, VectorXd* solution,
+                                                       double relative_tolerance,
+                                                       int max_iterations) const {
+  const Impl& s = *impl_;
+  LinearSolveReport report;
+  if (!s.factored || s.using_lu || matrix.rows() != static_cast<Eigen::Index>(rhs.size()))
+    return report;
+  const SolveAccount accounting{s.timings};
+  const ThreadSettingScope thread_setting;
+  const double tolerance = std::max(relative_tolerance, s.options.gmres_tolerance);
+  const int iterations = s.counted_gmres(matrix, rhs, solution, tolerance, max_iterations);
+  report.gmres_iterations = std::max(iterations, 0);
+  report.shift = s.shift;
+  // Only a solve within the tolerance counts (not gmres()'s 1e3 x slack).
+  report.ok = iterations >= 0 && solution->allFinite() &&
+              (rhs - matrix * (*solution)).norm() <= tolerance * std::max(rhs.norm(), 1e-300);
   return report;
 }
 

@@ -59,6 +59,12 @@ class LinearSolver {
   /// Requires a successful factorize().
   LinearSolveReport solve(const VectorXd& rhs, VectorXd* solution,
                           double relative_tolerance = 0.0) const;
+  /// GMRES on `matrix` (any square matrix of the factored one's size, e.g. a later tangent)
+  /// preconditioned by the factorization held, at most max_iterations; ok only when
+  /// ||matrix x - rhs|| <= relative_tolerance ||rhs||. Not ok without a Cholesky factor.
+  LinearSolveReport solve_with_held_factor(const SparseMatrix& matrix, const VectorXd& rhs,
+                                           VectorXd* solution, double relative_tolerance,
+                                           int max_iterations) const;
   /// Back-substitution with the Cholesky factor of the last symmetric (part of the) matrix.
   VectorXd solve_symmetric_part(const VectorXd& rhs) const;
   bool has_factorization() const;

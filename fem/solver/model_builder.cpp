@@ -156,6 +156,7 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
   stepping.newton.max_iterations = scenario.solver.max_iterations;
   stepping.relative_tolerance = scenario.solver.residual_tolerance;
   stepping.max_damped_steps = scenario.solver.max_damped_steps;
+  stepping.held_factor_iterations = scenario.solver.held_factor_iterations;
   stepping.step_trust_radius = scenario.solver.step_trust_radius.value_or(0.0);
   if (scenario.solver.mass_damping > 0.0) {
     // Pseudo-inertia as a foundation stiffness per unit area: m_i / dt^2 = c A_i, with the

@@ -21,6 +21,22 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
   return solve_newton(problem, y, linear_solver, newton);
 }
 
+// A step solved with the held (earlier) factorization meets this fraction of the forcing
+// term (`valveplan-bench-closure --samples 3`, 2026-12-22, two closures at a time; README,
+// "Closure benchmark"):
+// - at the forcing term itself the directions' errors gather in the modes the stale factor
+//   misjudges, the soft ones (sheets sliding on each other), and the closures lost their
+//   robustness: with 40 iterations, prolapse 298 / 265 / 999 steps (two cut-backs in the
+//   last), normal 607 (a cut-back) / 388 / 1,159 (two);
+// - at 1e-3 of it the extra GMRES iterations ate the gain: 60 iterations, 161 against
+//   168 ms a step alone;
+// - at 1e-2 with 40 iterations (SolverSpec's default): prolapse 317 / 314 / 337, normal
+//   434 / 411 / 352, dilated 297 / 273 / 265, no cut-back, against prolapse 304 / 343 / 539
+//   and normal 488 / 357 / 385 factorizing every step; alone, the prolapse's default path
+//   took 41.7 s for 317 steps (131 ms a step: 61 factorizations, 26.4 GMRES iterations per
+//   solve) against 49.8-51.8 s for 304 (168 ms).
+constexpr double held_factor_tightening = 1e-2;
+
 // Pseudo-transient continuation (Kelley & Keyes 1998, "Convergence analysis of
 // pseudo-transient continuation", SIAM J. Numer. Anal. 35): each iteration is one Newton
 // step of the mass-damped problem anchored at the current iterate,
@@ -98,14 +114,29 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       return report;
     }
     ++*iterations;
-    const LinearSolveReport factor_report =
-        linear_solver->factorize(tangent, damped.is_symmetric(), options.newton.allow_shift);
-    VectorXd direction;
-    LinearSolveReport solve = factor_report;
     // Inexact steps far from equilibrium (forcing term ~ |r| / force scale, Eisenstat &
     // Walker 1996), exact ones near it: only non-symmetric tangents iterate (GMRES).
     const double forcing = std::min(1e-3, norm / std::max(scale, 1e-300));
-    if (factor_report.ok) solve = linear_solver->solve(-residual, &direction, forcing);
+    VectorXd direction;
+    LinearSolveReport factor_report, solve;
+    // The held factorization first (held_factor_iterations > 0), to a tolerance
+    // held_factor_tightening times the forcing term, and a factorization only when that
+    // fails (see the constant). The factor held after an increment may then be an earlier
+    // step's: a sensitivity solve at the solution takes solve_with_held_factor on the
+    // final tangent, or factorizes it.
+    if (options.held_factor_iterations > 0 && linear_solver->has_factorization()) {
+      solve = linear_solver->solve_with_held_factor(tangent, -residual, &direction,
+                                                    held_factor_tightening * forcing,
+                                                    options.held_factor_iterations);
+      factor_report.ok = solve.ok;
+      factor_report.shift = solve.shift;
+    }
+    if (!solve.ok) {
+      factor_report =
+          linear_solver->factorize(tangent, damped.is_symmetric(), options.newton.allow_shift);
+      solve = factor_report;
+      if (factor_report.ok) solve = linear_solver->solve(-residual, &direction, forcing);
+    }
     bool accepted = false;
     if (factor_report.ok && solve.ok && direction.allFinite()) {
       if (factor_report.shift > 0.0) ++report.shifted_iterations;

@@ -47,6 +47,11 @@ struct SteppingOptions {
   /// Trust radius [mm] of a pseudo-transient step: a step that would move a free DOF
   /// farther is shortened to it, and the damping grows (see protocol.cpp); 0 = none.
   double step_trust_radius = 0.0;
+  /// GMRES iterations a pseudo-transient step may spend on its tangent preconditioned by
+  /// the factorization the linear solver holds (an earlier step's) before it factorizes
+  /// its own; 0 factorizes at every step (scenarios default to 40, SolverSpec). See
+  /// protocol.cpp.
+  int held_factor_iterations = 0;
   int easy_iterations = 5;            ///< increments converging within this grow
   double growth = 1.5;
   double cutback = 0.5;
@@ -77,7 +82,10 @@ struct StepOutcome {
 };
 
 /// The reusable state of the solves of one run: the linear solver (which keeps its last
-/// factorization, for sensitivities) and the tangent assembler. One per concurrent run.
+/// factorization, for sensitivities: after pseudo-transient steps with
+/// held_factor_iterations > 0 it may be an earlier step's, a preconditioner for
+/// LinearSolver::solve_with_held_factor on the final tangent) and the tangent assembler.
+/// One per concurrent run.
 struct SolverWorkspace {
   LinearSolver linear_solver;
   TangentAssembler assembler;         ///< for the static problem

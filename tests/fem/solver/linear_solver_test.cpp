@@ -245,6 +245,32 @@ TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
 }
 
+// A later matrix solved with the factorization held (of an earlier one) as GMRES's
+// preconditioner: to the tolerance asked when it converges within the iterations allowed,
+// reported not ok when it does not, or with no factorization held.
+TEST(LinearSolver, HeldFactorPreconditionsALaterMatrix) {
+  const int n = 300;
+  const SparseMatrix earlier = with_skew(laplacian(n, 0.05), 7, 0.3);
+  const SparseMatrix later = with_skew(laplacian(n, 0.06), 5, 0.35);
+  const VectorXd b = random_vector(n, 4);
+  LinearSolver solver;
+  VectorXd x;
+  EXPECT_FALSE(solver.solve_with_held_factor(later, b, &x, 1e-10, 100).ok);
+  ASSERT_TRUE(solver.factorize(earlier, false).ok);
+  const LinearSolveReport r = solver.solve_with_held_factor(later, b, &x, 1e-10, 100);
+  ASSERT_TRUE(r.ok);
+  EXPECT_GT(r.gmres_iterations, 0);
+  EXPECT_LE(r.gmres_iterations, 100);
+  EXPECT_LT((later * x - b).norm(), 1e-10 * b.norm());
+  const Eigen::VectorXd dense = Eigen::MatrixXd(later).lu().solve(b);
+  EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
+  // Two iterations do not reach 1e-10 on a matrix the factor does not match.
+  EXPECT_FALSE(solver.solve_with_held_factor(later, b, &x, 1e-10, 2).ok);
+  // The factorization held is unchanged: solve() still solves the earlier matrix.
+  ASSERT_TRUE(solver.solve(b, &x).ok);
+  EXPECT_LT((earlier * x - b).norm(), 1e-9 * b.norm());
+}
+
 // The preconditioner factors (A + A^T) / 2: both when every entry of A has its mirror
 // (the tangents; one pass over A) and when some do not (a general sum).
 TEST(LinearSolver, NonSymmetricMatrixFactorsItsSymmetricPart) {

@@ -142,6 +142,29 @@ TEST(Protocol, PseudoTransientStepsReachTheEquilibriumInOneIncrement) {
   EXPECT_LT((a.positions.back() - b.positions.back()).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
+// Solving with the held factorization (an earlier step's) where GMRES converges with it
+// within held_factor_iterations, and factorizing only where it does not: the same
+// equilibrium, with fewer factorizations than steps.
+TEST(Protocol, HeldFactorizationStepsReachTheSameEquilibrium) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  Scenario every = test::inflation_scenario();
+  every.steps.front().initial_increment = 0.25;
+  every.solver.mass_damping = 1e-3;
+  every.solver.held_factor_iterations = 0;
+  Scenario held = every;
+  held.solver.held_factor_iterations = 40;
+  Timings every_timings, held_timings;
+  SimulationHooks every_hooks, held_hooks;
+  every_hooks.timings = &every_timings;
+  held_hooks.timings = &held_timings;
+  const SimulationResult a = simulate(every, mesh, every_hooks);
+  const SimulationResult b = simulate(held, mesh, held_hooks);
+  ASSERT_TRUE(a.converged && b.converged) << a.message << b.message;
+  EXPECT_EQ(every_timings.factorizations, a.newton_iterations);
+  EXPECT_LT(held_timings.factorizations, b.newton_iterations / 2);
+  EXPECT_LT((a.positions.back() - b.positions.back()).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
 // A term with no energy that records the largest DOF move of the steps it is asked to
 // limit (ModelProblem::max_step asks every term about every proposed step).
 class StepSpy final : public EnergyTerm {
