@@ -305,33 +305,51 @@ struct LinearSolver::Impl {
 
   // Right-preconditioned restarted GMRES on `a` with the Cholesky preconditioner, at most
   // max_iterations. Returns iterations, or -1 when not converged.
+  //
+  // The products run on a row-major copy of `a` (each entry of A z a dot product of a row
+  // with z; the column-major product scatters into A z, a store per entry, and was three
+  // quarters of GMRES's own time), and the Krylov basis is orthogonalized by classical
+  // Gram-Schmidt as two matrix-vector products, repeated once when the first pass cancels
+  // more than 1/√2 of the vector ("twice is enough", Giraud, Langou & Rozloznik 2005). On
+  // the prolapse closure (perf, 2026-12-23) GMRES's own time fell from 11.7 % of the run to
+  // 6.5 %, plus 2.1 % for the copy; the preconditioner's solves (CHOLMOD) are ~15 %.
   int gmres(const SparseMatrix& a, const VectorXd& b, VectorXd* x, double tolerance,
             int max_iterations) const {
     const int n = static_cast<int>(b.size());
     const int restart = 40;
     const double b_norm = std::max(b.norm(), 1e-300);
+    const Eigen::SparseMatrix<double, Eigen::RowMajor, int> rows = a;
     *x = precondition(b);
+    Eigen::MatrixXd v(n, restart + 1), z(n, restart);
+    Eigen::MatrixXd h(restart + 1, restart);
+    Eigen::VectorXd g(restart + 1), cs(restart), sn(restart), w(n), c(restart + 1);
     int total = 0;
     while (total < max_iterations) {
-      VectorXd r = b - a * (*x);
+      VectorXd r = b - rows * (*x);
       double beta = r.norm();
       if (beta <= tolerance * b_norm) return total;
-      Eigen::MatrixXd v(n, restart + 1), z(n, restart);
-      Eigen::MatrixXd h = Eigen::MatrixXd::Zero(restart + 1, restart);
-      Eigen::VectorXd g = Eigen::VectorXd::Zero(restart + 1);
-      Eigen::VectorXd cs = Eigen::VectorXd::Zero(restart), sn = Eigen::VectorXd::Zero(restart);
+      h.setZero();
+      g.setZero();
       v.col(0) = r / beta;
       g[0] = beta;
       int k = 0;
       for (; k < restart && total < max_iterations; ++k, ++total) {
         z.col(k) = precondition(v.col(k));
-        VectorXd w = a * z.col(k);
-        for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
-          h(i, k) = w.dot(v.col(i));
-          w -= h(i, k) * v.col(i);
+        w.noalias() = rows * z.col(k);
+        const double w_norm = w.norm();
+        auto basis = v.leftCols(k + 1);
+        c.head(k + 1).noalias() = basis.transpose() * w;
+        w.noalias() -= basis * c.head(k + 1);
+        h.col(k).head(k + 1) = c.head(k + 1);
+        double norm = w.norm();
+        if (norm < std::sqrt(0.5) * w_norm) {
+          c.head(k + 1).noalias() = basis.transpose() * w;
+          w.noalias() -= basis * c.head(k + 1);
+          h.col(k).head(k + 1) += c.head(k + 1);
+          norm = w.norm();
         }
-        h(k + 1, k) = w.norm();
-        if (h(k + 1, k) > 0) v.col(k + 1) = w / h(k + 1, k);
+        h(k + 1, k) = norm;
+        if (norm > 0) v.col(k + 1) = w / norm;
         for (int i = 0; i < k; ++i) {  // apply earlier Givens rotations
           const double t = cs[i] * h(i, k) + sn[i] * h(i + 1, k);
           h(i + 1, k) = -sn[i] * h(i, k) + cs[i] * h(i + 1, k);
@@ -352,9 +370,9 @@ struct LinearSolver::Impl {
       }
       const Eigen::VectorXd y =
           h.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-      *x += z.leftCols(k) * y;
+      x->noalias() += z.leftCols(k) * y;
     }
-    const double final_residual = (b - a * (*x)).norm();
+    const double final_residual = (b - rows * (*x)).norm();
     return final_residual <= 1e3 * tolerance * b_norm ? total : -1;
   }
   // gmres(), counted in the timings (a solve and its iterations).

@@ -1,7 +1,9 @@
-// Sweep and prune on x (see the header).
+// Sweep and prune on x within slabs of y (see the header).
 #include "fem/terms/box_overlaps.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace valveplan::fem {
@@ -16,23 +18,62 @@ struct SortedBoxes {
   std::vector<std::array<double, 4>> yz;  ///< low y, high y, low z, high z
 };
 
-SortedBoxes sorted_by_low_x(const std::vector<Box>& boxes) {
-  SortedBoxes sorted;
-  sorted.index.resize(boxes.size());
-  std::iota(sorted.index.begin(), sorted.index.end(), 0);
-  std::sort(sorted.index.begin(), sorted.index.end(), [&](int i, int j) {
+/// Slabs of y of one width from `origin`: slab s holds y in [origin + s w, origin + (s+1) w).
+struct Slabs {
+  double origin = 0.0, width = 1.0;
+  int count = 1;
+  int of(double y) const {
+    const double s = std::floor((y - origin) / width);
+    if (!(s > 0.0)) return 0;  // NaN too
+    return s >= count - 1 ? count - 1 : static_cast<int>(s);
+  }
+};
+
+/// Slabs over the y range of `lists`, twice as wide as the median box is tall (so a
+/// typical box lies in one or two), at most max_slabs of them.
+Slabs slabs_for(const std::vector<const std::vector<Box>*>& lists) {
+  constexpr int max_slabs = 1024;
+  std::vector<double> heights;
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const std::vector<Box>* list : lists)
+    for (const Box& b : *list) {
+      const double height = b.high[1] - b.low[1];
+      if (!std::isfinite(height)) continue;  // a non-finite state: any slab will do
+      low = std::min(low, b.low[1]);
+      high = std::max(high, b.high[1]);
+      heights.push_back(height);
+    }
+  Slabs slabs;
+  if (heights.empty() || !(high > low)) return slabs;
+  const auto middle = heights.begin() + static_cast<long>(heights.size() / 2);
+  std::nth_element(heights.begin(), middle, heights.end());
+  const double span = high - low;
+  slabs.origin = low;
+  slabs.width = std::max(2.0 * *middle, span / max_slabs);
+  slabs.count = std::min(max_slabs, static_cast<int>(span / slabs.width) + 1);
+  return slabs;
+}
+
+/// Each slab's boxes (those whose y interval meets it), each slab in order of lower x
+/// bound (ties by index).
+std::vector<SortedBoxes> by_slab(const std::vector<Box>& boxes, const Slabs& slabs) {
+  std::vector<int> order(boxes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
     return boxes[i].low[0] < boxes[j].low[0] || (boxes[i].low[0] == boxes[j].low[0] && i < j);
   });
-  sorted.low_x.reserve(boxes.size());
-  sorted.high_x.reserve(boxes.size());
-  sorted.yz.reserve(boxes.size());
-  for (const int i : sorted.index) {
+  std::vector<SortedBoxes> out(slabs.count);
+  for (const int i : order) {
     const Box& box = boxes[i];
-    sorted.low_x.push_back(box.low[0]);
-    sorted.high_x.push_back(box.high[0]);
-    sorted.yz.push_back({box.low[1], box.high[1], box.low[2], box.high[2]});
+    for (int s = slabs.of(box.low[1]), last = slabs.of(box.high[1]); s <= last; ++s) {
+      SortedBoxes& slab = out[s];
+      slab.index.push_back(i);
+      slab.low_x.push_back(box.low[0]);
+      slab.high_x.push_back(box.high[0]);
+      slab.yz.push_back({box.low[1], box.high[1], box.low[2], box.high[2]});
+    }
   }
-  return sorted;
+  return out;
 }
 
 bool overlap_yz(const std::array<double, 4>& p, const std::array<double, 4>& q) {
@@ -55,36 +96,51 @@ void sort_pairs(std::vector<std::array<int, 2>>* pairs, std::size_t first_count)
 
 }  // namespace
 
+// A box spanning several slabs is listed in each; a pair is reported only in the slab of
+// the lower y bound of its intersection, max(low y), which lies in both boxes' intervals:
+// in exactly one slab both are listed in.
 std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a,
                                                   const std::vector<Box>& b) {
-  const SortedBoxes sa = sorted_by_low_x(a), sb = sorted_by_low_x(b);
-  const long na = static_cast<long>(a.size()), nb = static_cast<long>(b.size());
+  const Slabs slabs = slabs_for({&a, &b});
+  const std::vector<SortedBoxes> slabs_a = by_slab(a, slabs), slabs_b = by_slab(b, slabs);
   std::vector<std::array<int, 2>> pairs;
-  // Two boxes overlapping in x have either low_b in [low_a, high_a] or low_a in
-  // (low_b, high_b]: each pair is found from exactly one side.
-  for (long p = 0; p < na; ++p) {
-    long k = std::lower_bound(sb.low_x.begin(), sb.low_x.end(), sa.low_x[p]) - sb.low_x.begin();
-    for (; k < nb && sb.low_x[k] <= sa.high_x[p]; ++k)
-      if (overlap_yz(sa.yz[p], sb.yz[k])) pairs.push_back({sa.index[p], sb.index[k]});
-  }
-  for (long q = 0; q < nb; ++q) {
-    long k = std::upper_bound(sa.low_x.begin(), sa.low_x.end(), sb.low_x[q]) - sa.low_x.begin();
-    for (; k < na && sa.low_x[k] <= sb.high_x[q]; ++k)
-      if (overlap_yz(sb.yz[q], sa.yz[k])) pairs.push_back({sa.index[k], sb.index[q]});
+  for (int s = 0; s < slabs.count; ++s) {
+    const SortedBoxes &sa = slabs_a[s], &sb = slabs_b[s];
+    const long na = static_cast<long>(sa.index.size()), nb = static_cast<long>(sb.index.size());
+    auto keep = [&](const std::array<double, 4>& p, const std::array<double, 4>& q) {
+      return overlap_yz(p, q) && slabs.of(std::max(p[0], q[0])) == s;
+    };
+    // Two boxes overlapping in x have either low_b in [low_a, high_a] or low_a in
+    // (low_b, high_b]: each pair is found from exactly one side.
+    for (long p = 0; p < na; ++p) {
+      long k = std::lower_bound(sb.low_x.begin(), sb.low_x.end(), sa.low_x[p]) - sb.low_x.begin();
+      for (; k < nb && sb.low_x[k] <= sa.high_x[p]; ++k)
+        if (keep(sa.yz[p], sb.yz[k])) pairs.push_back({sa.index[p], sb.index[k]});
+    }
+    for (long q = 0; q < nb; ++q) {
+      long k = std::upper_bound(sa.low_x.begin(), sa.low_x.end(), sb.low_x[q]) - sa.low_x.begin();
+      for (; k < na && sa.low_x[k] <= sb.high_x[q]; ++k)
+        if (keep(sb.yz[q], sa.yz[k])) pairs.push_back({sa.index[k], sb.index[q]});
+    }
   }
   sort_pairs(&pairs, a.size());
   return pairs;
 }
 
 std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a) {
-  const SortedBoxes sorted = sorted_by_low_x(a);
-  const std::size_t n = a.size();
+  const Slabs slabs = slabs_for({&a});
+  const std::vector<SortedBoxes> slabs_a = by_slab(a, slabs);
   std::vector<std::array<int, 2>> pairs;
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t l = k + 1; l < n && sorted.low_x[l] <= sorted.high_x[k]; ++l)
-      if (overlap_yz(sorted.yz[k], sorted.yz[l]))
-        pairs.push_back({std::min(sorted.index[k], sorted.index[l]),
-                         std::max(sorted.index[k], sorted.index[l])});
+  for (int s = 0; s < slabs.count; ++s) {
+    const SortedBoxes& sorted = slabs_a[s];
+    const std::size_t n = sorted.index.size();
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t l = k + 1; l < n && sorted.low_x[l] <= sorted.high_x[k]; ++l)
+        if (overlap_yz(sorted.yz[k], sorted.yz[l]) &&
+            slabs.of(std::max(sorted.yz[k][0], sorted.yz[l][0])) == s)
+          pairs.push_back({std::min(sorted.index[k], sorted.index[l]),
+                           std::max(sorted.index[k], sorted.index[l])});
+  }
   sort_pairs(&pairs, a.size());
   return pairs;
 }

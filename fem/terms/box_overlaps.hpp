@@ -1,9 +1,13 @@
-// Broad phase over axis-aligned boxes of any size (sweep and prune on x): the candidate
-// pairs of primitives (points, segments, triangles, swept or inflated) whose boxes overlap.
-// Boxes are sorted by their lower x bound; each box then scans the boxes whose lower x bound
-// falls within its own x interval and keeps those that also overlap it in y and z. Cost
-// O(n log n + k_x), k_x the pairs overlapping in x alone: for a sheet of extent L and boxes
-// of size b that is about n^2 b / L, a few hundred partners per box for a valve at 1 mm.
+// Broad phase over axis-aligned boxes of any size (sweep and prune on x within slabs of y):
+// the candidate pairs of primitives (points, segments, triangles, swept or inflated) whose
+// boxes overlap. The y range is cut into slabs twice as wide as the median box is tall; a
+// box is listed in every slab its y interval meets, each slab's boxes sorted by their lower
+// x bound; within a slab each box scans the boxes whose lower x bound falls within its own
+// x interval and keeps those that also overlap it in y and z, and a pair is reported only
+// in the slab holding the lower y bound of the two boxes' intersection (so once). Cost
+// O(n log n + k), k the pairs of one slab overlapping in x. A single sweep on x over the
+// whole valve at 1 mm met a few hundred boxes per box (n^2 b / L for a sheet of extent L
+// and boxes of size b); the slabs cut that by about L / 2b.
 #pragma once
 
 #include <array>

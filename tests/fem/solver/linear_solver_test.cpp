@@ -26,6 +26,24 @@ SparseMatrix laplacian(int n, double diagonal_shift) {
   return a;
 }
 
+// 2D Laplacian (5-point, SPD) on a side x side grid plus `diagonal_shift` * I: its
+// factor has supernodes several columns wide with rows below them.
+SparseMatrix grid_laplacian(int side, double diagonal_shift) {
+  Triplets t;
+  auto index = [side](int i, int j) { return i * side + j; };
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      t.emplace_back(index(i, j), index(i, j), 4.0 + diagonal_shift);
+      if (i > 0) t.emplace_back(index(i, j), index(i - 1, j), -1.0);
+      if (i + 1 < side) t.emplace_back(index(i, j), index(i + 1, j), -1.0);
+      if (j > 0) t.emplace_back(index(i, j), index(i, j - 1), -1.0);
+      if (j + 1 < side) t.emplace_back(index(i, j), index(i, j + 1), -1.0);
+    }
+  SparseMatrix a(side * side, side * side);
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
 // `a` plus a localized antisymmetric part, as follower pressure produces: +value at
 // (i, i + 1) and -value at (i + 1, i) for every `stride`-th i.
 SparseMatrix with_skew(const SparseMatrix& a, int stride, double value) {
@@ -243,6 +261,27 @@ TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
   const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
   EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
+}
+
+// GMRES (classical Gram-Schmidt with a second pass when needed, products on a row-major
+// copy) solves a 2D problem with a strong skew part to the tight default tolerance (1e-12).
+TEST(LinearSolver, GmresReachesTheTightToleranceOnA2dProblem) {
+  const SparseMatrix a = with_skew(grid_laplacian(30, 0.01), 3, 0.4);
+  const VectorXd b = random_vector(900, 6);
+  LinearSolver solver;
+  ASSERT_TRUE(solver.factorize(a, false).ok);
+  VectorXd x;
+  const LinearSolveReport r = solver.solve(b, &x);
+  ASSERT_TRUE(r.ok);
+  EXPECT_GT(r.gmres_iterations, 0);
+  EXPECT_LT(r.gmres_iterations, 60);
+  EXPECT_LT((a * x - b).norm(), 1e-11 * b.norm());
+  const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
+  EXPECT_LT((x - dense).norm(), 1e-9 * dense.norm());
+  // The symmetric part's factor solves in double precision.
+  const Eigen::MatrixXd full = Eigen::MatrixXd(a);
+  const Eigen::VectorXd expected = (0.5 * (full + full.transpose())).llt().solve(b);
+  EXPECT_LT((solver.solve_symmetric_part(b) - expected).norm(), 1e-12 * expected.norm());
 }
 
 // A later matrix solved with the factorization held (of an earlier one) as GMRES's
