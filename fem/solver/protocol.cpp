@@ -37,6 +37,18 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 //   solve) against 49.8-51.8 s for 304 (168 ms).
 constexpr double held_factor_tightening = 1e-2;
 
+// An admitting step may multiply the residual by up to this much. Admissions raise it 2-45x
+// (pairs that come in deep, README "Closure benchmark"; 650x seen once); judging them by
+// the 4x of other steps took more steps (435 against 304 on the prolapse, 2026-12-22). But
+// with no bound at all, a step that tore the mesh was kept because it also admitted: on
+// one prolapse path (damping 1.02e-3) |r| went 0.18 -> 2.4e24 at step 7, 25 steps of
+// damping crept back to 3e13 and the increment failed (641 steps with the cut-back). With
+// the bound (2026-12-23, `valveplan-bench-closure --samples 3`, and --damping 0.98e-3 and
+// 1.02e-3): prolapse 237 / 368 / 351 / 347 / 411 steps, no cut-back, against 237 / 348 /
+// 351 / 422 / 641; the normal valve's four paths and the dilated valve's three were step
+// for step the same (the bound never acted on them).
+constexpr double max_admitting_growth = 1e3;
+
 // Pseudo-transient continuation (Kelley & Keyes 1998, "Convergence analysis of
 // pseudo-transient continuation", SIAM J. Numer. Anal. 35): each iteration is one Newton
 // step of the mass-damped problem anchored at the current iterate,
@@ -48,8 +60,10 @@ constexpr double held_factor_tightening = 1e-2;
 // factor *= |r_new| / |r_old| throughout, crawled: on the normal valve the residual fell
 // ~1e-3 per step at a factor of ~150 for hundreds of steps.)
 // A step that is inadmissible or multiplies the residual by more than 4 is retried from
-// the same iterate with 4x the damping. Every accepted state is judged on the static
-// residual alone.
+// the same iterate with 4x the damping, unless the terms admitted pairs at it (contact
+// pairs that came to face each other): the new pairs' forces are not in the old residual,
+// and such a step is kept up to max_admitting_growth (see the constant). Every accepted
+// state is judged on the static residual alone.
 // Trust radius: where only the damping resists (a free edge in compression between its
 // chords), a direction can move a node by tens of mm at a factor of ~10. Taken whole,
 // such a step stretches an element by orders of magnitude (residual x 1e20: rejected,
@@ -153,7 +167,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       const double trial_merit = damped.evaluate(candidate, &trial_residual, &trial_tangent);
       const double trial_norm = trial_residual.norm();
       const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
-      if (admissible && (trial_norm <= max_growth * norm || new_pairs)) {
+      const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
+      if (admissible && trial_norm <= growth_bound * norm) {
         const double ratio = trial_norm / norm;
         double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
         if (kappa < 1.0) change = std::max(change, 1.0 / std::sqrt(kappa));

@@ -188,8 +188,10 @@ struct TrustRun {
   VectorXd y;
 };
 
-// The one-increment damped inflation of the disc with trust radius `radius`.
-TrustRun inflate_in_one_increment(double radius) {
+// The one-increment damped inflation of the disc with trust radius `radius`, and `extra`
+// among its terms when given.
+TrustRun inflate_in_one_increment(double radius,
+                                  const std::shared_ptr<EnergyTerm>& extra = nullptr) {
   const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
   Scenario scenario = test::inflation_scenario();
   scenario.steps.front().initial_increment = 1.0;
@@ -200,6 +202,7 @@ TrustRun inflate_in_one_increment(double radius) {
   ModelBuild build = build_model(scenario, mesh);
   TrustRun run;
   build.model->add_term(std::make_shared<StepSpy>(&run.largest_move), 1.0, -1, "spy");
+  if (extra) build.model->add_term(extra, 1.0, -1, "extra");
   SolverWorkspace workspace;
   double time = 0.0;
   run.y = build.model->free_part(build.model->reference());
@@ -223,6 +226,59 @@ TEST(Protocol, TrustRadiusBoundsEveryPseudoTransientStep) {
   EXPECT_GT(free.largest_move, 1.0);  // mm: the dome rises by millimetres in one step
   EXPECT_LE(bounded.largest_move, radius * (1.0 + 1e-12));
   EXPECT_LT((free.y - bounded.y).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+// A term that admits once, as contact admits pairs at an iterate: at the first iterate it is
+// shown it takes on a load of `kick` [N] on every DOF (energy -kick * sum(x)), which it drops
+// when that step is reverted; later iterates admit nothing.
+class OneAdmission final : public EnergyTerm {
+ public:
+  explicit OneAdmission(double kick) : kick_(kick) {}
+  std::string_view name() const override { return "one_admission"; }
+  double evaluate(const VectorXd& x, VectorXd* grad, Triplets*) const override {
+    if (!active_) return 0.0;
+    if (grad) grad->array() -= kick_;
+    return -kick_ * x.sum();
+  }
+  bool update_iterate(const VectorXd&) override {
+    if (offered_) return false;
+    offered_ = active_ = true;
+    return true;
+  }
+  void revert_iterate() override {
+    reverted_ = reverted_ || active_;
+    active_ = false;
+  }
+  bool active() const { return active_; }
+  bool reverted() const { return reverted_; }
+
+ private:
+  double kick_;
+  bool offered_ = false, active_ = false, reverted_ = false;
+};
+
+// A step that admits is kept although its residual grows past the 4x that rejects other
+// steps (the admitted pairs' forces were not in the old residual), but not without bound:
+// one that multiplies it by more than 1e3 is a torn mesh, and is retried with more damping
+// without its admissions. A kick of 0.1 N a DOF multiplies the first step's residual by
+// ~9 (0.29 -> 2.5 N; the disc carries 4.2 N of pressure): kept, and it moves the
+// equilibrium; one of 1e6 N (x8e7) is refused, and the equilibrium is the plain
+// inflation's. (Without the trust radius the first step itself tears the disc, |r| ~1e138,
+// and a step that admitted there was kept before the bound.)
+TEST(Protocol, AnAdmittingStepIsKeptUnlessItsResidualExplodes) {
+  const double radius = 0.5;  // mm: sane first steps (unbounded, the first tears the disc)
+  const TrustRun plain = inflate_in_one_increment(radius);
+  const auto small = std::make_shared<OneAdmission>(0.1);
+  const TrustRun kept = inflate_in_one_increment(radius, small);
+  const auto huge = std::make_shared<OneAdmission>(1e6);
+  const TrustRun refused = inflate_in_one_increment(radius, huge);
+  ASSERT_TRUE(plain.converged && kept.converged && refused.converged);
+  EXPECT_TRUE(small->active());
+  EXPECT_FALSE(small->reverted());
+  EXPECT_GT((kept.y - plain.y).lpNorm<Eigen::Infinity>(), 1e-4);
+  EXPECT_FALSE(huge->active());
+  EXPECT_TRUE(huge->reverted());
+  EXPECT_LT((refused.y - plain.y).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
 }  // namespace
