@@ -304,7 +304,8 @@ struct LinearSolver::Impl {
   VectorXd precondition(const VectorXd& v) const { return cholesky.solve(v); }
 
   // Right-preconditioned restarted GMRES on `a` with the Cholesky preconditioner, at most
-  // max_iterations. Returns iterations, or -1 when not converged.
+  // max_iterations. Returns iterations, or -1 when not converged; *residual_norm (when
+  // given) is ||b - a x|| at the x returned.
   //
   // The products run on a row-major copy of `a` (each entry of A z a dot product of a row
   // with z; the column-major product scatters into A z, a store per entry, and was three
@@ -314,7 +315,7 @@ struct LinearSolver::Impl {
   // the prolapse closure (perf, 2026-12-23) GMRES's own time fell from 11.7 % of the run to
   // 6.5 %, plus 2.1 % for the copy; the preconditioner's solves (CHOLMOD) are ~15 %.
   int gmres(const SparseMatrix& a, const VectorXd& b, VectorXd* x, double tolerance,
-            int max_iterations) const {
+            int max_iterations, double* residual_norm) const {
     const int n = static_cast<int>(b.size());
     const int restart = 40;
     const double b_norm = std::max(b.norm(), 1e-300);
@@ -327,6 +328,7 @@ struct LinearSolver::Impl {
     while (total < max_iterations) {
       VectorXd r = b - rows * (*x);
       double beta = r.norm();
+      if (residual_norm) *residual_norm = beta;
       if (beta <= tolerance * b_norm) return total;
       h.setZero();
       g.setZero();
@@ -373,12 +375,13 @@ struct LinearSolver::Impl {
       x->noalias() += z.leftCols(k) * y;
     }
     const double final_residual = (b - rows * (*x)).norm();
+    if (residual_norm) *residual_norm = final_residual;
     return final_residual <= 1e3 * tolerance * b_norm ? total : -1;
   }
   // gmres(), counted in the timings (a solve and its iterations).
   int counted_gmres(const SparseMatrix& a, const VectorXd& b, VectorXd* x, double tolerance,
-                    int max_iterations) const {
-    const int iterations = gmres(a, b, x, tolerance, max_iterations);
+                    int max_iterations, double* residual_norm = nullptr) const {
+    const int iterations = gmres(a, b, x, tolerance, max_iterations, residual_norm);
     if (timings) {
       ++timings->gmres_solves;
       timings->gmres_iterations += std::max(iterations, 0);
@@ -591,12 +594,14 @@ LinearSolveReport LinearSolver::solve_with_held_factor(const SparseMatrix& matri
   const SolveAccount accounting{s.timings};
   const ThreadSettingScope thread_setting;
   const double tolerance = std::max(relative_tolerance, s.options.gmres_tolerance);
-  const int iterations = s.counted_gmres(matrix, rhs, solution, tolerance, max_iterations);
+  double residual = 0.0;
+  const int iterations =
+      s.counted_gmres(matrix, rhs, solution, tolerance, max_iterations, &residual);
   report.gmres_iterations = std::max(iterations, 0);
   report.shift = s.shift;
   // Only a solve within the tolerance counts (not gmres()'s 1e3 x slack).
   report.ok = iterations >= 0 && solution->allFinite() &&
-              (rhs - matrix * (*solution)).norm() <= tolerance * std::max(rhs.norm(), 1e-300);
+              residual <= tolerance * std::max(rhs.norm(), 1e-300);
   return report;
 }
 

@@ -80,6 +80,13 @@ bool overlap_yz(const std::array<double, 4>& p, const std::array<double, 4>& q) 
   return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3];
 }
 
+// Two boxes of slab s that overlap in x: whether they overlap in y and z and slab s is the
+// one that reports them (that of the lower y bound of their intersection, see below).
+bool reported_in(const Slabs& slabs, int s, const std::array<double, 4>& p,
+                 const std::array<double, 4>& q) {
+  return overlap_yz(p, q) && slabs.of(std::max(p[0], q[0])) == s;
+}
+
 // Lexicographic order in O(k + n): a counting sort by first index (stable), then each run
 // of one first index sorted by the second (runs are short: a box's partners).
 void sort_pairs(std::vector<std::array<int, 2>>* pairs, std::size_t first_count) {
@@ -107,20 +114,17 @@ std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a,
   for (int s = 0; s < slabs.count; ++s) {
     const SortedBoxes &sa = slabs_a[s], &sb = slabs_b[s];
     const long na = static_cast<long>(sa.index.size()), nb = static_cast<long>(sb.index.size());
-    auto keep = [&](const std::array<double, 4>& p, const std::array<double, 4>& q) {
-      return overlap_yz(p, q) && slabs.of(std::max(p[0], q[0])) == s;
-    };
     // Two boxes overlapping in x have either low_b in [low_a, high_a] or low_a in
     // (low_b, high_b]: each pair is found from exactly one side.
     for (long p = 0; p < na; ++p) {
       long k = std::lower_bound(sb.low_x.begin(), sb.low_x.end(), sa.low_x[p]) - sb.low_x.begin();
       for (; k < nb && sb.low_x[k] <= sa.high_x[p]; ++k)
-        if (keep(sa.yz[p], sb.yz[k])) pairs.push_back({sa.index[p], sb.index[k]});
+        if (reported_in(slabs, s, sa.yz[p], sb.yz[k])) pairs.push_back({sa.index[p], sb.index[k]});
     }
     for (long q = 0; q < nb; ++q) {
       long k = std::upper_bound(sa.low_x.begin(), sa.low_x.end(), sb.low_x[q]) - sa.low_x.begin();
       for (; k < na && sa.low_x[k] <= sb.high_x[q]; ++k)
-        if (keep(sb.yz[q], sa.yz[k])) pairs.push_back({sa.index[k], sb.index[q]});
+        if (reported_in(slabs, s, sb.yz[q], sa.yz[k])) pairs.push_back({sa.index[k], sb.index[q]});
     }
   }
   sort_pairs(&pairs, a.size());
@@ -136,8 +140,7 @@ std::vector<std::array<int, 2>> overlapping_boxes(const std::vector<Box>& a) {
     const std::size_t n = sorted.index.size();
     for (std::size_t k = 0; k < n; ++k)
       for (std::size_t l = k + 1; l < n && sorted.low_x[l] <= sorted.high_x[k]; ++l)
-        if (overlap_yz(sorted.yz[k], sorted.yz[l]) &&
-            slabs.of(std::max(sorted.yz[k][0], sorted.yz[l][0])) == s)
+        if (reported_in(slabs, s, sorted.yz[k], sorted.yz[l]))
           pairs.push_back({std::min(sorted.index[k], sorted.index[l]),
                            std::max(sorted.index[k], sorted.index[l])});
   }

@@ -248,19 +248,29 @@ TEST(LinearSolver, ShiftSearchStartsNearTheLastShiftAndFindsTheSameRung) {
   }
 }
 
+// Factors non-symmetric `a` (its symmetric part) and solves a x = b by GMRES: ok, with some
+// iterations, a residual within residual_tolerance ||b|| and x within error_tolerance of the
+// dense LU solution. Returns the report.
+LinearSolveReport expect_gmres_solves(LinearSolver* solver, const SparseMatrix& a,
+                                      const VectorXd& b, double residual_tolerance,
+                                      double error_tolerance) {
+  EXPECT_TRUE(solver->factorize(a, false).ok);
+  VectorXd x;
+  const LinearSolveReport r = solver->solve(b, &x);
+  EXPECT_TRUE(r.ok);
+  if (!r.ok) return r;
+  EXPECT_GT(r.gmres_iterations, 0);
+  EXPECT_LT((a * x - b).norm(), residual_tolerance * b.norm());
+  const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
+  EXPECT_LT((x - dense).norm(), error_tolerance * dense.norm());
+  return r;
+}
+
 TEST(LinearSolver, NonSymmetricSolvedByPreconditionedGmres) {
   const int n = 300;
-  const SparseMatrix a = with_skew(laplacian(n, 0.05), 7, 0.3);
-  const VectorXd b = random_vector(n, 3);
   LinearSolver solver;
-  ASSERT_TRUE(solver.factorize(a, false).ok);
-  VectorXd x;
-  const LinearSolveReport r = solver.solve(b, &x);
-  ASSERT_TRUE(r.ok);
-  EXPECT_GT(r.gmres_iterations, 0);
-  EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm());
-  const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
-  EXPECT_LT((x - dense).norm(), 1e-8 * dense.norm());
+  expect_gmres_solves(&solver, with_skew(laplacian(n, 0.05), 7, 0.3), random_vector(n, 3), 1e-9,
+                      1e-8);
 }
 
 // GMRES (classical Gram-Schmidt with a second pass when needed, products on a row-major
@@ -269,15 +279,8 @@ TEST(LinearSolver, GmresReachesTheTightToleranceOnA2dProblem) {
   const SparseMatrix a = with_skew(grid_laplacian(30, 0.01), 3, 0.4);
   const VectorXd b = random_vector(900, 6);
   LinearSolver solver;
-  ASSERT_TRUE(solver.factorize(a, false).ok);
-  VectorXd x;
-  const LinearSolveReport r = solver.solve(b, &x);
-  ASSERT_TRUE(r.ok);
-  EXPECT_GT(r.gmres_iterations, 0);
+  const LinearSolveReport r = expect_gmres_solves(&solver, a, b, 1e-11, 1e-9);
   EXPECT_LT(r.gmres_iterations, 60);
-  EXPECT_LT((a * x - b).norm(), 1e-11 * b.norm());
-  const Eigen::VectorXd dense = Eigen::MatrixXd(a).lu().solve(b);
-  EXPECT_LT((x - dense).norm(), 1e-9 * dense.norm());
   // The symmetric part's factor solves in double precision.
   const Eigen::MatrixXd full = Eigen::MatrixXd(a);
   const Eigen::VectorXd expected = (0.5 * (full + full.transpose())).llt().solve(b);
