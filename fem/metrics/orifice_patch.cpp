@@ -274,6 +274,7 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
   std::vector<double> relaxation(free_count, 1.0);
   std::vector<Vec3> moves(free_count, Vec3::Zero());  // each free node's last move
   std::vector<double> under_relaxation(free_count, 1.0);
+  const double negligible = settings.tolerance * h;  // a move that cannot hold up convergence
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
     int attracted = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : attracted) if (free_count > 256)
@@ -315,8 +316,12 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
       Vec3& p = patch->nodes[free_nodes[i]];
       Vec3 move = solution.row(i).transpose() - p;
       // A node that would move back along its last move is in a two-cycle: its move is
-      // under-relaxed (halved each time), which leaves the fixed point where it was.
-      if (move.dot(moves[i]) < -0.5 * move.norm() * moves[i].norm()) under_relaxation[i] *= 0.5;
+      // under-relaxed (halved each time), which leaves the fixed point where it was. Only
+      // moves longer than the tolerance count: a node at rest reverses its sub-tolerance
+      // jitter about every third iteration, and halving on that froze it.
+      if (move.norm() > negligible && moves[i].norm() > negligible &&
+          move.dot(moves[i]) < -0.5 * move.norm() * moves[i].norm())
+        under_relaxation[i] *= 0.5;
       move *= under_relaxation[i];
       const double allowed = std::max(0.9 * (distance[i] - wrap), 0.25 * h);
       const double length = move.norm();
@@ -346,11 +351,13 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
     report.iterations = iteration + 1;
     report.last_largest_move = largest;
     report.attracted_nodes = attracted;
-    if (iteration >= 2 && largest < settings.tolerance * h) {
+    if (iteration >= 2 && largest < negligible) {
       report.converged = true;
       break;
     }
   }
+  report.under_relaxed_nodes = static_cast<int>(std::count_if(
+      under_relaxation.begin(), under_relaxation.end(), [](double f) { return f < 1.0; }));
   return report;
 }
 

@@ -53,13 +53,27 @@
 // and 2.44 mm from the leaflets, the largest move stuck at 0.122 mm at 60, 120 and 240
 // iterations) and the wrap never converged; ROA at convergence (then measured along the
 // seeds' direction; orifice_regions.hpp now searches it), built-in valves: normal 0
-// (was 0), prolapse 0.375 cm^2 (0.377), dilated 0.633 (0.632). A node moves at most
-// max(0.9 (d - d_w), h/4): never through the leaflet (a move shorter than d - d_w keeps
-// it outside the thickened layer). Iterations stop when the largest move along the patch's
-// vertex normal falls below tolerance x h (sliding within the patch, as the smoothing
-// evens out the cells, leaves the wrapped shape unchanged), counted over the nodes at
-// d >= d_w (nodes squeezed into a gap thinner than h never settle, and never matter), or
-// after max_iterations.
+// (was 0), prolapse 0.375 cm^2 (0.377), dilated 0.633 (0.632). Only a reversal of moves
+// longer than tolerance x h (the new one and the last) counts: a node at rest jitters
+// (1e-14 mm on a flat disc) and reverses about every third iteration, and halving on that
+// compounded. On the closed prolapse at 0.75 mm 29566 of the 29676 halvings had a
+// sub-tolerance move; the nodes round P2's free edge were left at 1/4 to 1/8 of their
+// step, so when the membrane across the orifice later pulled them through P2 (129 nodes
+// crossed the mid-surface, each once; every node above tolerance from iteration 44 on was
+// one of them) they crept back out at 4.7-8e-3 mm an iteration (tolerance 3.96e-3) and
+// the wrap hit its cap of 60 (it converged at 63, ROA 0.4525 cm^2, 0.4521 after 1000).
+// Built-in valves, iterations and ROA before -> after, 1.0 mm: normal 23, 0 -> 23, 0;
+// prolapse 48, 0.4871 -> 23, 0.4875; dilated 27, 0.7098 -> 25, 0.7131; 0.75 mm: normal
+// 20, 0 -> 20, 0; prolapse 60 (not converged), 0.4525 -> 31, 0.4521; dilated 37, 0.6681
+// -> 26, 0.6677. The dilated 1.0 mm ROA is 0.709-0.714 wherever the wrap stops (old rule
+// run on to 1e-5 x h: 0.7136 at 119; new rule at 200 iterations: 0.7093), its direction
+// D moving between two nearby optima. A node moves at most
+// max(0.9 (d - d_w), h/4): never through the leaflet from outside the thickened layer (a
+// move shorter than d - d_w keeps it outside; from inside, h/4 can carry a node through
+// the mid-surface, as on the prolapse above). Iterations stop when the largest move along the
+// patch's vertex normal falls below tolerance x h (sliding within the patch, as the smoothing evens
+// out the cells, leaves the wrapped shape unchanged), counted over the nodes at d >= d_w (nodes
+// squeezed into a gap thinner than h never settle, and never matter), or after max_iterations.
 #pragma once
 
 #include <array>
@@ -118,6 +132,8 @@ struct ShrinkWrapReport {
   double last_largest_move = 0.0;  ///< last iteration's largest move along the patch normal [mm]
   bool converged = false;
   int attracted_nodes = 0;  ///< free nodes with w = 1 at the last iteration
+  /// Free nodes whose moves ended under-relaxed (a two-cycle seen; see the file comment).
+  int under_relaxed_nodes = 0;
 };
 
 /// Shrinks `patch` onto the leaflet mid-surface (`leaflets`: its BVH), the nodes flagged in
