@@ -319,8 +319,9 @@ ShrinkWrapReport shrink_wrap(OrificePatch* patch, const TriangleBvh& leaflets,
       // under-relaxed (halved each time), which leaves the fixed point where it was. Only
       // moves longer than the tolerance count: a node at rest reverses its sub-tolerance
       // jitter about every third iteration, and halving on that froze it.
-      if (move.norm() > negligible && moves[i].norm() > negligible &&
-          move.dot(moves[i]) < -0.5 * move.norm() * moves[i].norm())
+      const double move_length = move.norm(), last_length = moves[i].norm();
+      if (move_length > negligible && last_length > negligible &&
+          move.dot(moves[i]) < -0.5 * move_length * last_length)
         under_relaxation[i] *= 0.5;
       move *= under_relaxation[i];
       const double allowed = std::max(0.9 * (distance[i] - wrap), 0.25 * h);

@@ -67,13 +67,13 @@
 // 20, 0 -> 20, 0; prolapse 60 (not converged), 0.4525 -> 31, 0.4521; dilated 37, 0.6681
 // -> 26, 0.6677. The dilated 1.0 mm ROA is 0.709-0.714 wherever the wrap stops (old rule
 // run on to 1e-5 x h: 0.7136 at 119; new rule at 200 iterations: 0.7093), its direction
-// D moving between two nearby optima. A node moves at most
-// max(0.9 (d - d_w), h/4): never through the leaflet from outside the thickened layer (a
-// move shorter than d - d_w keeps it outside; from inside, h/4 can carry a node through
-// the mid-surface, as on the prolapse above). Iterations stop when the largest move along the
-// patch's vertex normal falls below tolerance x h (sliding within the patch, as the smoothing evens
-// out the cells, leaves the wrapped shape unchanged), counted over the nodes at d >= d_w (nodes
-// squeezed into a gap thinner than h never settle, and never matter), or after max_iterations.
+// D moving between two nearby optima. A node moves at most max(0.9 (d - d_w), h/4): never
+// through the leaflet from outside the thickened layer (a move shorter than d - d_w keeps it
+// outside; from inside, h/4 can carry a node through the mid-surface, as on the prolapse
+// above). Iterations stop when the largest move along the patch's vertex normal falls below
+// tolerance x h (sliding within the patch, as the smoothing evens out the cells, leaves the
+// wrapped shape unchanged), counted over the nodes at d >= d_w (nodes squeezed into a gap
+// thinner than h never settle, and never matter), or after max_iterations.
 #pragma once
 
 #include <array>
