@@ -137,6 +137,10 @@ struct ValveSpec {
   bool builtin = false;                 ///< source names a built-in valve
   std::filesystem::path landmarks;      ///< side file naming the sets (mesh files; may be empty)
   MitralValveParameters generator;      ///< [generator] (built-in valves only)
+  /// [generator] annulus_file / papillary_file: a measured skeleton (CSV, resolved paths)
+  /// the built-in valve is generated on instead of the saddle annulus; empty = none.
+  std::filesystem::path annulus_file;
+  std::filesystem::path papillary_file;
   AnnulusSupport annulus = AnnulusSupport::pinned;
   double annulus_stiffness = 0.3;       ///< k [N/mm] per annulus node (compliant)
 };

@@ -263,6 +263,7 @@ constexpr GeneratorRealKey generator_reals[] = {
     {"indentation_height", &P::indentation_height},
     {"posterior_indentation_height", &P::posterior_indentation_height},
     {"commissural_width", &P::commissural_width},
+    {"leaflet_scale", &P::leaflet_scale},
     {"p2_width_fraction", &P::p2_width_fraction},
     {"anterior_profile_exponent", &P::anterior_profile_exponent},
     {"scallop_profile_exponent", &P::scallop_profile_exponent},
@@ -432,10 +433,24 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
       spec.landmarks = resolve(*landmarks);
     }
     if (const toml::table* table = root.table("generator")) {
-      const TomlTableReader reader(*table, "generator", file_name, generator_keys());
+      std::vector<std::string> keys = generator_keys();
+      keys.insert(keys.end(), {"annulus_file", "papillary_file"});
+      const TomlTableReader reader(*table, "generator", file_name, keys);
       if (!spec.builtin)
         root.fail("generator", "only for built-in valves (valve = \"builtin:...\")");
       spec.generator = read_generator(reader);
+      const auto path_key = [&](std::string_view key) -> std::filesystem::path {
+        const std::optional<std::string> path = reader.string(key);
+        if (!path) return {};
+        if (path->empty()) reader.fail(key, "must name a CSV file (x,y,z per line)");
+        return resolve(*path);
+      };
+      spec.annulus_file = path_key("annulus_file");
+      spec.papillary_file = path_key("papillary_file");
+      if (!spec.papillary_file.empty() && spec.annulus_file.empty())
+        reader.fail("papillary_file",
+                    "needs annulus_file (the tips of the generated annulus are placed by the "
+                    "papillary_* parameters)");
     }
     if (const toml::table* table = root.table("annulus"))
       read_annulus(TomlTableReader(*table, "annulus", file_name, {"support", "stiffness"}), &spec);

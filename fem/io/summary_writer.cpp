@@ -143,7 +143,14 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
                               : json(nullptr);
   }
   summary["max_displacement_mm"] = displacements;
-  if (scenario.valve) summary["valve"] = scenario.valve->source;
+  if (scenario.valve) {
+    summary["valve"] = scenario.valve->source;
+    // The measured skeleton the built-in valve was generated on (docs/scenario.md).
+    if (!scenario.valve->annulus_file.empty())
+      summary["valve_annulus_file"] = scenario.valve->annulus_file.string();
+    if (!scenario.valve->papillary_file.empty())
+      summary["valve_papillary_file"] = scenario.valve->papillary_file.string();
+  }
   if (scenario.metrics.enabled) {
     const bool has_metrics = !result.metrics.empty() && has_state;
     const ClinicalMetrics* final_metrics = has_metrics ? &result.metrics.back() : nullptr;

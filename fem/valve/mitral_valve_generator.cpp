@@ -27,6 +27,17 @@ std::pair<int, int> split_divisions(double anterior_arc, double perimeter,
   return {anterior, total - anterior};
 }
 
+// Points of the dense saddle polyline the divisions and the automatic leaflet scale are
+// measured on.
+constexpr int annulus_samples = 4096;
+
+// Throws ConfigError unless the dilation is in (-50, 100] %.
+void check_dilation(double dilation_percent) {
+  if (!(dilation_percent > -50.0 && dilation_percent <= 100.0))
+    throw ConfigError("generator.dilation_percent",
+                      "must be in (-50, 100] [%], got " + std::to_string(dilation_percent));
+}
+
 // Adds the shell sets of the regions, the leaflets and "leaflets".
 void add_shell_sets(const std::vector<LeafletRegion>& column_regions, int radial, Mesh* mesh) {
   const int n = static_cast<int>(column_regions.size());
@@ -177,16 +188,14 @@ ValveModel generate_mitral_valve(const AnnulusCurve& curve, const AnnulusCurve& 
   return valve;
 }
 
-ValveModel parametric_mitral_valve(const MitralValveParameters& parameters,
-                                   double dilation_percent) {
-  parameters.validate();
-  if (!(dilation_percent > -50.0 && dilation_percent <= 100.0))
-    throw ConfigError("generator.dilation_percent",
-                      "must be in (-50, 100] [%], got " + std::to_string(dilation_percent));
-  constexpr int samples = 4096;
-  const std::vector<Vec3> dense = saddle_annulus_polyline(parameters, samples);
-  const auto [anterior, posterior] = split_divisions(arc_length_between(dense, 0, samples / 2),
-                                                     closed_loop_perimeter(dense), parameters);
+ValveModel parametric_mitral_valve(const MitralValveParameters& given, double dilation_percent) {
+  given.validate();
+  check_dilation(dilation_percent);
+  const MitralValveParameters parameters =
+      given.with_leaflets_scaled(given.leaflet_scale > 0.0 ? given.leaflet_scale : 1.0);
+  const std::vector<Vec3> dense = saddle_annulus_polyline(parameters, annulus_samples);
+  const auto [anterior, posterior] = split_divisions(
+      arc_length_between(dense, 0, annulus_samples / 2), closed_loop_perimeter(dense), parameters);
   const AnnulusCurve layout_curve = saddle_annulus(parameters, anterior, posterior);
   AnnulusCurve curve = layout_curve;
   dilate_in_plane(&curve, 1.0 + dilation_percent / 100.0);
@@ -201,18 +210,23 @@ const std::vector<std::string>& builtin_valve_names() {
   return names;
 }
 
-ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters) {
+namespace {
+
+// The built-in variant `name` on the geometry `generate(dilation_percent)` gives.
+template <class Generate>
+ValveModel builtin_variant(std::string_view name, const MitralValveParameters& parameters,
+                           const Generate& generate) {
   ValveModel valve;
   if (name == "builtin:normal") {
-    valve = parametric_mitral_valve(parameters);
+    valve = generate(0.0);
   } else if (name == "builtin:prolapse") {
-    valve = parametric_mitral_valve(parameters);
+    valve = generate(0.0);
     for (auto& [group, stiffness] : valve.chord_stiffness)
       if (group.ends_with("_P2")) stiffness = parameters.prolapse_chord_stiffness;
     for (auto& [group, slack] : valve.chord_slack)
       if (group.ends_with("_P2")) slack = parameters.prolapse_chord_slack;
   } else if (name == "builtin:dilated") {
-    valve = parametric_mitral_valve(parameters, parameters.dilation_percent);
+    valve = generate(parameters.dilation_percent);
   } else {
     std::string known;
     for (const std::string& candidate : builtin_valve_names())
@@ -224,16 +238,42 @@ ValveModel builtin_valve(std::string_view name, const MitralValveParameters& par
   return valve;
 }
 
+}  // namespace
+
+ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters) {
+  return builtin_variant(name, parameters, [&](double dilation_percent) {
+    return parametric_mitral_valve(parameters, dilation_percent);
+  });
+}
+
+ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters,
+                         const MeasuredValveSkeleton& skeleton) {
+  ValveModel valve = builtin_variant(name, parameters, [&](double dilation_percent) {
+    return mitral_valve_from_skeleton(skeleton, parameters, dilation_percent);
+  });
+  valve.name = std::string(name) + " on " + skeleton.annulus_source;
+  return valve;
+}
+
 ValveModel mitral_valve_from_skeleton(const MeasuredValveSkeleton& skeleton,
-                                      const MitralValveParameters& parameters) {
-  parameters.validate();
+                                      const MitralValveParameters& given, double dilation_percent) {
+  given.validate();
+  check_dilation(dilation_percent);
   const MeasuredAnnulus annulus = orient_measured_annulus(skeleton);
+  const double scale =
+      given.leaflet_scale > 0.0
+          ? given.leaflet_scale
+          : closed_loop_perimeter(annulus.loop) /
+                closed_loop_perimeter(saddle_annulus_polyline(given, annulus_samples));
+  const MitralValveParameters parameters = given.with_leaflets_scaled(scale);
   const auto [anterior, posterior] =
       split_divisions(arc_length_between(annulus.loop, 0, annulus.anterolateral_commissure),
                       closed_loop_perimeter(annulus.loop), parameters);
-  const AnnulusCurve curve = resample_measured_annulus(annulus, anterior, posterior,
-                                                       parameters.commissural_refinement_zone(),
-                                                       parameters.commissural_refinement);
+  const AnnulusCurve layout_curve = resample_measured_annulus(
+      annulus, anterior, posterior, parameters.commissural_refinement_zone(),
+      parameters.commissural_refinement);
+  AnnulusCurve curve = layout_curve;
+  dilate_in_plane(&curve, 1.0 + dilation_percent / 100.0);
   if (!winds_once_about_axis(curve.points))
     throw InputError(skeleton.annulus_source, 0,
                      "the annulus loop does not wind once about its best-fit axis (it is not "
@@ -247,8 +287,8 @@ ValveModel mitral_valve_from_skeleton(const MeasuredValveSkeleton& skeleton,
       local.push_back(annulus.frame.to_local(point));
     tips = cluster_papillary_tips(local, skeleton.papillary_source);
   }
-  return generate_mitral_valve(curve, tips.first, tips.second, annulus.frame, parameters,
-                               skeleton.annulus_source);
+  return generate_mitral_valve(curve, layout_curve, tips.first, tips.second, annulus.frame,
+                               parameters, skeleton.annulus_source);
 }
 
 }  // namespace valveplan::fem

@@ -85,11 +85,22 @@ const std::vector<std::string>& builtin_valve_names();
 /// Throws ConfigError("valve") for an unknown name, listing the known ones.
 ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters);
 
+/// The same built-in variant generated on a measured skeleton instead of the saddle
+/// annulus (mitral_valve_from_skeleton; builtin:dilated dilates the measured loop), in
+/// world (scanner) coordinates.
+ValveModel builtin_valve(std::string_view name, const MitralValveParameters& parameters,
+                         const MeasuredValveSkeleton& skeleton);
+
 /// A valve on a measured annulus (measured_annulus.hpp), in world coordinates: the loop
 /// resampled to the circumferential divisions, the tips clustered from the papillary
-/// points or placed by the parameters. Throws InputError naming the source when the loop
-/// is degenerate or does not wind once about its axis.
+/// points or placed by the parameters. With `dilation_percent` the resampled loop is
+/// dilated in its plane about its centroid as in parametric_mitral_valve (the leaflet
+/// layout from the measured loop; default tips follow the dilated loop, measured ones stay
+/// where they were measured). Throws InputError naming the source when the loop is
+/// degenerate or does not wind once about its axis, ConfigError for a dilation outside
+/// (-50, 100] %.
 ValveModel mitral_valve_from_skeleton(const MeasuredValveSkeleton& skeleton,
-                                      const MitralValveParameters& parameters);
+                                      const MitralValveParameters& parameters,
+                                      double dilation_percent = 0.0);
 
 }  // namespace valveplan::fem

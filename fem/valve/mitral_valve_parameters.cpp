@@ -76,6 +76,9 @@ void MitralValveParameters::validate() const {
                                               got(peak.value));
   require_open("commissural_width", commissural_width, 0.0, infinity, "> 0 [mm]");
   require_closed("p2_width_fraction", p2_width_fraction, 0.1, 0.8, "in [0.1, 0.8]");
+  if (!(leaflet_scale == 0.0 || (leaflet_scale >= 0.25 && leaflet_scale <= 4.0)))
+    throw ConfigError(key("leaflet_scale"),
+                      "must be 0 (automatic) or in [0.25, 4]" + got(leaflet_scale));
   require_closed("anterior_profile_exponent", anterior_profile_exponent, 0.1, 4.0, "in [0.1, 4]");
   require_closed("scallop_profile_exponent", scallop_profile_exponent, 0.1, 4.0, "in [0.1, 4]");
   require_closed("opening_angle_degrees", opening_angle_degrees, 0.0, 75.0, "in [0, 75] [deg]");
@@ -108,6 +111,19 @@ void MitralValveParameters::validate() const {
                  ">= 0 [N/mm]");
   require_closed("chord_slack", chord_slack, 0.0, infinity, ">= 0 [mm]");
   require_closed("prolapse_chord_slack", prolapse_chord_slack, 0.0, infinity, ">= 0 [mm]");
+}
+
+MitralValveParameters MitralValveParameters::with_leaflets_scaled(double factor) const {
+  VP_CHECK(factor > 0.0, "a positive leaflet scale expected");
+  MitralValveParameters scaled = *this;
+  for (double* length : {&scaled.anterior_height, &scaled.posterior_height,
+                         &scaled.posterior_side_scallop_height, &scaled.commissural_height,
+                         &scaled.indentation_height, &scaled.posterior_indentation_height,
+                         &scaled.commissural_width, &scaled.marginal_chord_spacing,
+                         &scaled.papillary_depth, &scaled.papillary_posterior_offset})
+    *length *= factor;
+  scaled.leaflet_scale = 1.0;
+  return scaled;
 }
 
 }  // namespace valveplan::fem

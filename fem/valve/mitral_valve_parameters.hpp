@@ -74,6 +74,15 @@ struct MitralValveParameters {
   /// Exponent q of the posterior scallops' and commissural leaflets' profiles [-]
   /// (q < 1 broadens them and sharpens the clefts, as above). Default 0.6.
   double scallop_profile_exponent = 0.6;
+  /// Factor on the leaflets' lengths [-]: every height above (the peaks and both
+  /// indentations), commissural_width, marginal_chord_spacing (so the chord count stays)
+  /// and the default papillary tips' papillary_depth and papillary_posterior_offset; not
+  /// the annulus, the mesh size, the chords' stiffness or slack. Default 1: the lengths as
+  /// given. 0 = automatic: on a measured annulus its perimeter over that of the parametric
+  /// annulus of these diameters (99.9 mm for the defaults; 1.21 for the 120.5 mm CT loop
+  /// of shared/data), leaflets in the default valve's proportions (geometric similarity);
+  /// on the parametric annulus 1 (builtin:dilated keeps its leaflets).
+  double leaflet_scale = 1.0;
   /// Opening angle of the open (mid-diastolic) reference shape: angle between each leaflet
   /// generator line and the valve axis, the leaflets leaning inward [deg]. 0 = a vertical
   /// curtain, larger = a flatter funnel. Default 20.
@@ -155,6 +164,9 @@ struct MitralValveParameters {
 
   /// Throws ConfigError("generator.<member>", allowed range) for the first bad value.
   void validate() const;
+  /// A copy with the lengths leaflet_scale names multiplied by `factor` (> 0) and
+  /// leaflet_scale set to 1 (the factor is applied).
+  MitralValveParameters with_leaflets_scaled(double factor) const;
 };
 
 }  // namespace valveplan::fem

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "fem/core/check.hpp"
+#include "fem/valve/annulus_csv.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
 #include "fem/valve/valve_import.hpp"
 
@@ -52,6 +53,9 @@ std::vector<SpringSpec> chord_springs(const std::vector<SpringSpec>& given,
 ValveModel load_valve(const Scenario& scenario) {
   VP_CHECK(scenario.valve.has_value(), "load_valve needs a valve scenario");
   const ValveSpec& spec = *scenario.valve;
+  if (spec.builtin && !spec.annulus_file.empty())
+    return builtin_valve(spec.source, spec.generator,
+                         read_valve_skeleton(spec.annulus_file, spec.papillary_file));
   if (spec.builtin) return builtin_valve(spec.source, spec.generator);
   return read_valve(spec.source, spec.landmarks.empty()
                                      ? std::nullopt

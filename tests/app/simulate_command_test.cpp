@@ -214,6 +214,14 @@ TEST_F(ProgramTest, InfoPrintsCountsAndSets) {
   EXPECT_NE(bad.err.find("none.vtk"), std::string::npos);
 }
 
+TEST_F(ProgramTest, MissingMeasuredAnnulusFileIsNamed) {
+  const std::filesystem::path file =
+      write("valve.toml", "valve = \"builtin:normal\"\n[generator]\nannulus_file = \"loop.csv\"\n");
+  expect_bad_input(simulate(file), {(folder_ / "loop.csv").string()});
+  write("loop.csv", "x,y,z\n0,0,0\n1,0,0\n1,1,0\n");
+  expect_bad_input(simulate(file), {"loop.csv", "at least 8"});
+}
+
 TEST_F(ProgramTest, UnloadedPlateConvergesAndWritesResults) {
   write("plate.inp", std::string(plate_nodes) + plate_elements);
   const ProgramRun result =

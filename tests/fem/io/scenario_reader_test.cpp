@@ -212,6 +212,20 @@ TEST(ScenarioReader, ValveLineAloneSelectsTheDefaultClosure) {
   EXPECT_DOUBLE_EQ(s.valve->generator.mesh_size, MitralValveParameters{}.mesh_size);
 }
 
+TEST(ScenarioReader, MeasuredSkeletonFilesResolveAgainstTheScenario) {
+  const Scenario s = parse_scenario(
+      "valve = \"builtin:prolapse\"\n[generator]\nannulus_file = \"ct/annulus.csv\"\n"
+      "papillary_file = \"/data/papillary.csv\"\nmesh_size = 1.2\n",
+      "case/scenario.toml");
+  ASSERT_TRUE(s.valve.has_value());
+  EXPECT_EQ(s.valve->annulus_file, std::filesystem::path("case/ct/annulus.csv"));
+  EXPECT_EQ(s.valve->papillary_file, std::filesystem::path("/data/papillary.csv"));
+  EXPECT_DOUBLE_EQ(s.valve->generator.mesh_size, 1.2);
+  const Scenario plain = parse_scenario("valve = \"builtin:normal\"\n", "scenario.toml");
+  EXPECT_TRUE(plain.valve->annulus_file.empty());
+  EXPECT_TRUE(plain.valve->papillary_file.empty());
+}
+
 TEST(ScenarioReader, ValveTablesAndAValveFile) {
   const Scenario s = parse_scenario(
       "valve = \"builtin:dilated\"\n[generator]\nmesh_size = 0.8\ndilation_percent = 25\n"
@@ -374,6 +388,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"GeneratorValueOutOfRange",
                     "valve = \"builtin:normal\"\n[generator]\nanterior_height = -3\n",
                     "generator.anterior_height", "must be"},
+        BadScenario{"PapillaryFileWithoutAnnulusFile",
+                    "valve = \"builtin:normal\"\n[generator]\npapillary_file = \"p.csv\"\n",
+                    "generator.papillary_file", "needs annulus_file"},
+        BadScenario{"EmptyAnnulusFile",
+                    "valve = \"builtin:normal\"\n[generator]\nannulus_file = \"\"\n",
+                    "generator.annulus_file", "must name a CSV file"},
+        BadScenario{"AnnulusFileNotAString",
+                    "valve = \"builtin:normal\"\n[generator]\nannulus_file = 3\n",
+                    "generator.annulus_file", "expected a string"},
         BadScenario{"GeneratorForAValveFile", "valve = \"valve.vtk\"\n[generator]\nmesh_size = 1\n",
                     "generator", "only for built-in valves"},
         BadScenario{"LandmarksForABuiltinValve",

@@ -15,6 +15,7 @@
 
 #include "fem/core/check.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
+#include "fem/valve/saddle_annulus.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
 
 namespace valveplan::fem {
@@ -37,6 +38,17 @@ double distance_to_loop(const Vec3& p, const std::vector<Vec3>& loop) {
   return best;
 }
 
+// Length of the leaflet along the anterior midpoint's column [mm].
+double anterior_midpoint_height(const ValveModel& valve) {
+  const int column = valve.landmarks.anterior_midpoint;
+  double height = 0.0;
+  for (int j = 0; j < valve.radial_divisions; ++j)
+    height += (valve.mesh.nodes[valve.leaflet_node(column, j + 1)] -
+               valve.mesh.nodes[valve.leaflet_node(column, j)])
+                  .norm();
+  return height;
+}
+
 TEST(AnnulusCsv, ReadsTheSharedCtSkeleton) {
   const std::vector<Vec3> loop = read_annulus_csv(annulus_file);
   ASSERT_EQ(loop.size(), 450u);
@@ -50,6 +62,12 @@ TEST(AnnulusCsv, ReadsTheSharedCtSkeleton) {
 
 class MeasuredValveTest : public ::testing::Test {
  protected:
+  // The automatic leaflet scale on the CT loop: its perimeter over the default parametric
+  // annulus's.
+  static double leaflet_scale() {
+    return closed_loop_perimeter(skeleton().annulus) /
+           closed_loop_perimeter(saddle_annulus_polyline(MitralValveParameters{}, 4096));
+  }
   static const MeasuredValveSkeleton& skeleton() {
     static const MeasuredValveSkeleton shared = read_valve_skeleton(annulus_file, papillary_file);
     return shared;
@@ -143,13 +161,81 @@ TEST_F(MeasuredValveTest, ProducesAValidValve) {
     segments.push_back(mesh.shell_sets.at(name));
   EXPECT_TRUE(test::partitions(segments, mesh.shell_sets.at("leaflets")));
   // Heights as parametrized: A2 (default 21 mm) at the anterior midpoint's column.
-  const int column = valve().landmarks.anterior_midpoint;
-  double height = 0.0;
-  for (int j = 0; j < valve().radial_divisions; ++j)
-    height += (mesh.nodes[valve().leaflet_node(column, j + 1)] -
-               mesh.nodes[valve().leaflet_node(column, j)])
-                  .norm();
-  EXPECT_NEAR(height, MitralValveParameters{}.anterior_height, 0.05);
+  EXPECT_NEAR(anterior_midpoint_height(valve()), MitralValveParameters{}.anterior_height, 0.05);
+}
+
+// By default the leaflets keep their lengths (21 mm A2 above); leaflet_scale = 0 scales
+// them by the perimeter ratio (120.5 mm against the default annulus's 99.9 mm), and an
+// explicit factor by itself.
+TEST_F(MeasuredValveTest, LeafletsScaleWithTheMeasuredAnnulusOnRequest) {
+  EXPECT_NEAR(closed_loop_perimeter(saddle_annulus_polyline(MitralValveParameters{}, 4096)), 99.85,
+              0.05);
+  EXPECT_NEAR(leaflet_scale(), 1.2066, 1e-3);
+  MitralValveParameters automatic;
+  automatic.leaflet_scale = 0.0;
+  const ValveModel scaled = mitral_valve_from_skeleton(skeleton(), automatic);
+  EXPECT_NEAR(anterior_midpoint_height(scaled), 21.0 * leaflet_scale(), 0.05);
+  EXPECT_NEAR(scaled.parameters.anterior_height, 21.0 * leaflet_scale(), 1e-9);
+  EXPECT_NEAR(scaled.parameters.commissural_width, 8.0 * leaflet_scale(), 1e-9);
+  EXPECT_DOUBLE_EQ(scaled.parameters.leaflet_scale, 1.0);  // applied
+  // The default valve's chord count (40 marginal + 10): the marginal spacing scales with the
+  // loop (unscaled, 2.5 mm on the longer loop gives 48 marginal chords).
+  EXPECT_EQ(scaled.mesh.springs.size(), builtin_valve("builtin:normal", {}).mesh.springs.size());
+  EXPECT_EQ(valve().mesh.springs.size(), 58u);
+  // Two extra columns per mm in each of the four zones of half the scaled commissural
+  // width + 1.5 mm.
+  const double zone = 0.5 * 8.0 * leaflet_scale() + 1.5;
+  EXPECT_NEAR(scaled.circumferential_divisions, 120 + 4.0 * zone * 2.0, 1.5);
+  MeasuredValveSkeleton annulus_only = skeleton();
+  annulus_only.papillary_points.clear();
+  const ValveModel placed = mitral_valve_from_skeleton(annulus_only, automatic);
+  EXPECT_NEAR(
+      placed.landmarks.frame.to_local(placed.landmarks.papillary_posteromedial_position).z(),
+      -22.0 * leaflet_scale(), 1e-9);
+  MitralValveParameters larger;
+  larger.leaflet_scale = 1.1;
+  EXPECT_NEAR(anterior_midpoint_height(mitral_valve_from_skeleton(skeleton(), larger)), 23.1, 0.05);
+  // On the parametric annulus the automatic factor is 1.
+  EXPECT_DOUBLE_EQ(builtin_valve("builtin:normal", automatic).parameters.anterior_height, 21.0);
+}
+
+// The built-in variants on the measured loop: the normal one is the measured valve, the
+// prolapse one has its P2 chords weakened and elongated, the dilated one has the loop
+// dilated in its plane with the leaflets, chords and measured tips kept.
+TEST_F(MeasuredValveTest, BuiltinVariantsOnTheMeasuredLoop) {
+  const MitralValveParameters defaults;
+  const ValveModel normal = builtin_valve("builtin:normal", defaults, skeleton());
+  const ValveModel prolapse = builtin_valve("builtin:prolapse", defaults, skeleton());
+  const ValveModel dilated = builtin_valve("builtin:dilated", defaults, skeleton());
+  EXPECT_NE(normal.name.find("annulus_mm.csv"), std::string::npos);
+  ASSERT_EQ(normal.mesh.node_count(), valve().mesh.node_count());
+  for (int i = 0; i < normal.mesh.node_count(); ++i)
+    EXPECT_EQ(normal.mesh.nodes[i], valve().mesh.nodes[i]);
+  int weakened = 0;
+  for (const auto& [group, stiffness] : prolapse.chord_stiffness) {
+    const bool p2 = group.ends_with("_P2");
+    weakened += p2;
+    EXPECT_DOUBLE_EQ(stiffness, p2 ? defaults.prolapse_chord_stiffness : defaults.chord_stiffness);
+    EXPECT_DOUBLE_EQ(prolapse.chord_slack.at(group),
+                     p2 ? defaults.prolapse_chord_slack : defaults.chord_slack);
+  }
+  EXPECT_EQ(weakened, 2);  // marginal_P2, basal_P2
+  ASSERT_EQ(dilated.mesh.node_count(), normal.mesh.node_count());
+  ASSERT_EQ(dilated.mesh.springs.size(), normal.mesh.springs.size());
+  const ValveFrame& frame = normal.landmarks.frame;
+  const double factor = 1.0 + defaults.dilation_percent / 100.0;
+  for (size_t k = 0; k < normal.landmarks.annulus_loop.size(); ++k) {
+    const Vec3 base = frame.to_local(normal.mesh.nodes[normal.landmarks.annulus_loop[k]]);
+    const Vec3 wide = frame.to_local(dilated.mesh.nodes[dilated.landmarks.annulus_loop[k]]);
+    EXPECT_NEAR(wide.x(), factor * base.x(), 1e-9);
+    EXPECT_NEAR(wide.y(), factor * base.y(), 1e-9);
+    EXPECT_NEAR(wide.z(), base.z(), 1e-9);
+  }
+  EXPECT_NEAR(anterior_midpoint_height(dilated), anterior_midpoint_height(normal), 1e-9);
+  EXPECT_LT((dilated.landmarks.papillary_anterolateral_position -
+             normal.landmarks.papillary_anterolateral_position)
+                .norm(),
+            1e-9);
 }
 
 TEST_F(MeasuredValveTest, PapillaryTipsAreTheClusterMeans) {

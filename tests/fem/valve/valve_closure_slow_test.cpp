@@ -15,12 +15,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/model_problem.hpp"
 #include "fem/solver/simulation.hpp"
+#include "fem/valve/annulus_csv.hpp"
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_import.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -34,9 +36,9 @@ struct Closure {
   SimulationResult result;
 };
 
-Closure close_valve(const std::string& name) {
+Closure close_valve(const std::string& name, const std::string& extra = "") {
   Closure c;
-  c.scenario = parse_scenario("valve = \"" + name + "\"\n", "closure.toml");
+  c.scenario = parse_scenario("valve = \"" + name + "\"\n" + extra, "closure.toml");
   c.valve = load_valve(c.scenario);
   c.scenario = complete_valve_scenario(c.scenario, c.valve);
   validate_scenario(c.scenario, c.valve.mesh);
@@ -216,6 +218,42 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
   EXPECT_GT(closest_pair(c, c.result.positions.back()), 0.05);
   EXPECT_EQ(m.crossings.size(), 0u);
   expect_round_trip(c);  // on a leaking valve, so that the ROA comparison means something
+}
+
+// The default valve generated on the CT skeleton of shared/data (annulus loop and
+// papillary points, `[generator] annulus_file / papillary_file`) closes to a converged
+// equilibrium with its annulus pinned on the measured loop. It leaks: its loop is 21 %
+// longer than the parametric annulus, so the default leaflets fall short, as on the
+// dilated valve (README, "A measured annulus"). Its ROA agrees with the coaptation gap,
+// and no leaflet passes through another.
+TEST(ValveClosureSlow, ValveOnTheMeasuredAnnulusCloses) {
+  const std::string folder = std::string(VALVEPLAN_SHARED_DATA_DIR) + "/mitral_skeleton_ct/";
+  const Closure c = close_valve("builtin:normal", "[generator]\nannulus_file = \"" + folder +
+                                                      "annulus_mm.csv\"\npapillary_file = \"" +
+                                                      folder + "papillary_mm.csv\"\n");
+  ASSERT_TRUE(c.result.converged) << c.result.message;
+  const ClinicalMetrics& m = c.result.metrics.back();
+  const VectorXd& x = c.result.positions.back();
+  print_closure("normal on the CT annulus", c);
+  const std::vector<Vec3> loop = read_annulus_csv(folder + "annulus_mm.csv");
+  for (const int node : c.valve.landmarks.annulus_loop) {
+    double nearest = 1e300;
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const Vec3 a = loop[k], b = loop[(k + 1) % loop.size()];
+      const double t =
+          std::clamp((x.segment<3>(3 * node) - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (x.segment<3>(3 * node) - (a + t * (b - a))).norm());
+    }
+    EXPECT_LT(nearest, 1e-9);  // pinned on the measured loop
+  }
+  EXPECT_GT(m.roa.area_cm2, 0.2);
+  EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.25);
+  EXPECT_GT(m.contact.area_cm2, 0.1);
+  expect_wrap_converged_and_regions_add_up(m);
+  EXPECT_GT(closest_pair(c, x), 0.05);
+  EXPECT_EQ(m.crossings.size(), 0u);
+  EXPECT_GT(m.s1_p95_kpa, 50.0);
+  EXPECT_LT(m.s1_p95_kpa, 2000.0);
 }
 
 }  // namespace

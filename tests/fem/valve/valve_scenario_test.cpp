@@ -11,6 +11,8 @@
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
+#include "fem/valve/annulus_csv.hpp"
+#include "fem/valve/mitral_valve_generator.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -190,6 +192,40 @@ TEST(ValveScenario, UnknownBuiltinNameListsTheKnownOnes) {
   } catch (const ConfigError& error) {
     EXPECT_EQ(error.key(), "valve");
     EXPECT_NE(std::string(error.what()).find("builtin:normal"), std::string::npos);
+  }
+}
+
+// [generator] annulus_file / papillary_file: the built-in valve generated on the CT
+// skeleton of shared/data, a complete closure scenario; a missing file is refused naming it.
+TEST(ValveScenario, AMeasuredSkeletonReplacesTheParametricAnnulus) {
+  const std::string folder = std::string(VALVEPLAN_SHARED_DATA_DIR) + "/mitral_skeleton_ct/";
+  const Scenario given = parse_scenario(
+      "valve = \"builtin:dilated\"\n[generator]\n"
+      "annulus_file = \"" +
+          folder + "annulus_mm.csv\"\npapillary_file = \"" + folder + "papillary_mm.csv\"\n",
+      "case.toml");
+  const ValveModel valve = load_valve(given);
+  EXPECT_EQ(valve.name, "builtin:dilated on " + folder + "annulus_mm.csv");
+  const MeasuredValveSkeleton skeleton =
+      read_valve_skeleton(folder + "annulus_mm.csv", folder + "papillary_mm.csv");
+  const ValveModel expected = builtin_valve("builtin:dilated", {}, skeleton);
+  ASSERT_EQ(valve.mesh.node_count(), expected.mesh.node_count());
+  for (int i = 0; i < valve.mesh.node_count(); ++i)
+    EXPECT_EQ(valve.mesh.nodes[i], expected.mesh.nodes[i]);
+  const Scenario s = complete_valve_scenario(given, valve);
+  validate_scenario(s, valve.mesh);
+  EXPECT_TRUE(s.contact.enabled);
+  ASSERT_TRUE(s.pressure.has_value());
+
+  const Scenario missing = parse_scenario(
+      "valve = \"builtin:normal\"\n[generator]\nannulus_file = \"no_such_loop.csv\"\n",
+      "cases/case.toml");
+  try {
+    load_valve(missing);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("cases/no_such_loop.csv"), std::string::npos)
+        << error.what();
   }
 }
 
