@@ -222,10 +222,12 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
 
 // The default valve generated on the CT skeleton of shared/data (annulus loop and
 // papillary points, `[generator] annulus_file / papillary_file`) closes to a converged
-// equilibrium with its annulus pinned on the measured loop. It leaks: its loop is 21 %
-// longer than the parametric annulus, so the default leaflets fall short, as on the
-// dilated valve (README, "A measured annulus"). Its ROA agrees with the coaptation gap,
-// and no leaflet passes through another.
+// equilibrium with its annulus pinned on the measured loop. It leaks (ROA 0.72 cm^2): the
+// CT's papillary points lie 8 mm further posterior than the generator's tips, so the
+// chords, taut in the open reference, tether the posterior leaflet, and the default
+// leaflets are short for a loop 21 % longer than the parametric one (README, "A measured
+// annulus"). Its ROA agrees with the coaptation gap, and no leaflet passes through
+// another.
 TEST(ValveClosureSlow, ValveOnTheMeasuredAnnulusCloses) {
   const std::string folder = std::string(VALVEPLAN_SHARED_DATA_DIR) + "/mitral_skeleton_ct/";
   const Closure c = close_valve("builtin:normal", "[generator]\nannulus_file = \"" + folder +
