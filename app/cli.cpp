@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/exit_codes.hpp"
+#include "app/export_command.hpp"
 #include "app/info_command.hpp"
 #include "app/simulate_command.hpp"
 #include "fem/io/provenance.hpp"
@@ -41,6 +42,16 @@ int run_cli(int argc, char** argv) {
   info_command->add_option("mesh", info.mesh, "Mesh file")->required();
   info_command->add_flag("--json", info.json, "Print a JSON object");
 
+  ExportOptions exported;
+  CLI::App* export_command = app.add_subcommand(
+      "export", "Write a valve scenario's valve as FEBio 4 (.feb), Abaqus (.inp) or VTK (.vtk)");
+  export_command->add_option("scenario", exported.scenario, "Scenario file (TOML)")->required();
+  export_command
+      ->add_option("-o,--out", exported.output,
+                   "File to write (.feb, .inp or .vtk); its side file FILE.toml goes beside it")
+      ->required();
+  export_command->footer("Exit codes: 0 written, 2 bad input (nothing written), 3 not written.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -56,6 +67,7 @@ int run_cli(int argc, char** argv) {
     return run_simulate(simulate);
   }
   if (info_command->parsed()) return run_info(info);
+  if (export_command->parsed()) return run_export(exported);
   return exit_bad_input;
 }
 

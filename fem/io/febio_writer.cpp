@@ -204,10 +204,12 @@ class FebioWriter {
   }
 
   void write_header_comment() {
-    std::string title = model_.title;  // "--" may not appear inside an XML comment
+    // A comment's text is not parsed for entities (so it is not escaped), and "--" may not
+    // appear in it.
+    std::string title = model_.title;
     for (std::size_t at = title.find("--"); at != std::string::npos; at = title.find("--"))
       title.replace(at, 2, "- ");
-    out_ << "<!--\n  " << xml_escape(title)
+    out_ << "<!--\n  " << title
          << "\n  Written by ValvePlan. Units: mm, N, MPa (kPa inputs / 1000), tonne/mm^3.\n"
             "  Approximations of ValvePlan's model (docs/valve_import.md, FEBio export):\n"
             "  FEBio shells replace the membrane + hinge-bending leaflet; the material is\n"

@@ -18,6 +18,13 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
   if (scenario.steps.size() > 1)
     throw ConfigError("steps", "the FEBio export writes one step; the scenario has " +
                                    std::to_string(scenario.steps.size()));
+  if (!scenario.anchors.empty())
+    throw ConfigError("anchor",
+                      "the FEBio export cannot write anchor springs (node set '" +
+                          scenario.anchors.front().node_set +
+                          "', a compliant annulus): FEBio has no spring to a fixed point that "
+                          "reproduces them, and without them the annulus would be free; export "
+                          "with [annulus] support = \"pinned\" or fixed boundary conditions");
   ValveFebioOptions options;
   options.thickness = scenario.thickness;
   options.material = scenario.material;
@@ -26,6 +33,7 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
   options.pin_annulus = false;
   options.pin_papillary = false;
   options.boundaries = scenario.boundaries;
+  options.springs = scenario.springs;
   options.curves = scenario.curves;
   if (!scenario.steps.empty()) options.step = scenario.steps.front();
   options.solver = scenario.solver;
@@ -51,7 +59,7 @@ FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions&
   model.contact = options.contact;
   if (model.contact.enabled && model.contact.surfaces.empty() && !leaflets.empty())
     model.contact.surfaces = {leaflets};
-  model.springs = chord_spring_specs(valve);
+  model.springs = options.springs.empty() ? chord_spring_specs(valve) : options.springs;
   model.curves = options.curves;
   model.step = options.step;
   model.solver = options.solver;

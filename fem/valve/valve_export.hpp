@@ -34,20 +34,25 @@ struct ValveFebioOptions {
   bool pin_annulus = true;    ///< zero displacement on node set "annulus"
   bool pin_papillary = true;  ///< zero displacement on node set "papillary_tips"
   std::vector<BoundarySpec> boundaries;  ///< further conditions (after the pins)
+  /// The springs; empty = the valve's chord groups (chord_spring_specs).
+  std::vector<SpringSpec> springs;
   std::vector<CurveSpec> curves;         ///< "ramp" is always defined
   StepSpec step;
   SolverSpec solver;
 };
 
-/// The options of a scenario: thickness, material, pressure, contact, curves, solver and
+/// The options of a scenario: thickness, material, pressure, contact, springs (a completed
+/// valve scenario holds the chord groups with the file's overrides), curves, solver and
 /// its boundary conditions (then pin_annulus/pin_papillary are off: the scenario says what
 /// is fixed). Throws ConfigError("steps", ...) when the scenario has more than one step
-/// (the export writes one FEBio step).
+/// (the export writes one FEBio step), ConfigError("anchor", ...) when it has anchor
+/// springs (a compliant annulus): FEBio has no spring to a fixed point that reproduces
+/// them, and leaving them out would free the annulus.
 ValveFebioOptions febio_options_from_scenario(const Scenario& scenario);
 
-/// The FebioExport of `valve`: chordae as one nonlinear spring per chord group
-/// (chord_spring_specs), pins on "annulus" and "papillary_tips", pressure and contact on
-/// the leaflets ("leaflets" set when the options leave the surface empty).
+/// The FebioExport of `valve`: the options' springs (by default one nonlinear spring per
+/// chord group, chord_spring_specs), pins on "annulus" and "papillary_tips", pressure and
+/// contact on the leaflets ("leaflets" set when the options leave the surface empty).
 FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options);
 
 /// Writes valve_febio_export(valve, options) with write_febio (atomic).

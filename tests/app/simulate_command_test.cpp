@@ -1,12 +1,14 @@
 // End-to-end tests of the `valveplan` program (VALVEPLAN_BINARY): bad inputs give exit
 // code 2, one message on stderr naming the file and line or the key, and no output
-// folder (or an unchanged one); `info` prints the counts; a small run writes its results.
+// folder (or an unchanged one); `info` prints the counts; `export` writes a valve in each
+// format that reads back; a small run writes its results.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -220,6 +222,54 @@ TEST_F(ProgramTest, MissingMeasuredAnnulusFileIsNamed) {
   expect_bad_input(simulate(file), {(folder_ / "loop.csv").string()});
   write("loop.csv", "x,y,z\n0,0,0\n1,0,0\n1,1,0\n");
   expect_bad_input(simulate(file), {"loop.csv", "at least 8"});
+}
+
+// `valveplan export`: each format with its side file, read back by a scenario as the same
+// valve (the counts `info` reports); bad inputs write nothing.
+TEST_F(ProgramTest, ExportWritesTheValveAndItsSideFile) {
+  const std::filesystem::path scenario =
+      write("valve.toml", "valve = \"builtin:prolapse\"\n[generator]\nmesh_size = 2\n");
+  std::optional<nlohmann::json> first;
+  for (const std::string extension : {".feb", ".inp", ".vtk"}) {
+    const std::filesystem::path file = folder_ / ("valve" + extension);
+    const ProgramRun result = run("export " + scenario.string() + " --out " + file.string());
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(result.out, file.string() + "\n" + file.string() + ".toml\n");
+    ASSERT_TRUE(std::filesystem::exists(file.string() + ".toml")) << extension;
+    const ProgramRun info = run("info " + file.string() + " --json");
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    nlohmann::json report = nlohmann::json::parse(info.out);
+    report.erase("mesh");
+    if (!first) first = report;
+    EXPECT_EQ(report["nodes"], (*first)["nodes"]) << extension;
+    EXPECT_EQ(report["quads"], (*first)["quads"]) << extension;
+    EXPECT_EQ(report["springs"], (*first)["springs"]) << extension;
+    EXPECT_EQ(report["node_sets"]["annulus"], (*first)["node_sets"]["annulus"]) << extension;
+    // The exported valve is a scenario's valve again.
+    const std::filesystem::path again =
+        write("again.toml", "valve = \"" + file.string() + "\"\nlandmarks = \"" + file.string() +
+                                ".toml\"\n[solver]\nmax_iterations = 1\n");
+    const ProgramRun reexport =
+        run("export " + again.string() + " --out " + (folder_ / "again.vtk").string());
+    EXPECT_EQ(reexport.exit_code, 0) << extension << ": " << reexport.err;
+  }
+  const std::string feb = read_file(folder_ / "valve.feb");
+  EXPECT_NE(feb.find("name=\"marginal_P2\" type=\"nonlinear spring\""), std::string::npos);
+  EXPECT_NE(feb.find("type=\"contact potential\""), std::string::npos);
+
+  expect_bad_input(run("export " + scenario.string() + " --out " + (output_ / "v.stl").string()),
+                   {"unknown export format '.stl'"});
+  const std::filesystem::path compliant =
+      write("compliant.toml", "valve = \"builtin:normal\"\n[annulus]\nsupport = \"compliant\"\n");
+  expect_bad_input(run("export " + compliant.string() + " --out " + (output_ / "v.feb").string()),
+                   {"anchor", "compliant annulus"});
+  write("plate.inp", std::string(plate_nodes) + plate_elements);
+  expect_bad_input(
+      run("export " + this->scenario("").string() + " --out " + (output_ / "v.feb").string()),
+      {"export writes a valve"});
+  const ProgramRun unwritable =
+      run("export " + scenario.string() + " --out " + (folder_ / "missing" / "v.inp").string());
+  EXPECT_EQ(unwritable.exit_code, 3) << unwritable.err;
 }
 
 TEST_F(ProgramTest, UnloadedPlateConvergesAndWritesResults) {

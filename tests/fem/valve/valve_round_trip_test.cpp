@@ -10,9 +10,11 @@
 
 #include "fem/core/check.hpp"
 #include "fem/io/febio_reader.hpp"
+#include "fem/io/scenario_reader.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_import.hpp"
+#include "fem/valve/valve_scenario.hpp"
 #include "tests/fem/valve/valve_comparison.hpp"
 #include "tests/support/tricuspid_test_mesh.hpp"
 
@@ -102,6 +104,7 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
     EXPECT_NE(text.find(piece), std::string::npos) << "missing: " << piece;
   };
   has("<febio_spec version=\"4.0\">");
+  has("ValvePlan valve 'builtin:normal' (mitral)");  // a comment: not entity-escaped
   has("type=\"uncoupled isotropic Lee-Sacks\"");
   has("<c0>0.2</c0>");
   has("<c1>2.9684</c1>");
@@ -147,6 +150,16 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   EXPECT_EQ(other.find("<Contact>"), std::string::npos);
   scenario.steps.resize(2);
   EXPECT_THROW(febio_options_from_scenario(scenario), ConfigError);
+  scenario.steps.clear();
+  // A compliant annulus (anchor springs) has no FEBio counterpart: refused, not dropped.
+  scenario.anchors.push_back(AnchorSpec{"annulus", 0.3});
+  try {
+    febio_options_from_scenario(scenario);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.key(), "anchor");
+  }
+  scenario.anchors.clear();
   scenario.steps.resize(1);
   scenario.pressure->surface = "no_such_set";
   try {
@@ -156,6 +169,27 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   } catch (const ConfigError& error) {
     EXPECT_EQ(error.key(), "pressure.surface");
   }
+}
+
+// The scenario's springs, with a chord group's law overridden by the file, are what the
+// FEBio file gets (not the valve's own chord laws).
+TEST(ValveFebioExport, TheScenarioSpringsAreWritten) {
+  Scenario scenario = parse_scenario(
+      "valve = \"builtin:normal\"\n[[springs]]\n"
+      "spring_set = \"marginal_P2\"\nstiffness = 0.045\n"
+      "slack = 1.5\n",
+      "case.toml");
+  scenario = complete_valve_scenario(scenario, normal_valve());
+  std::ostringstream out;
+  write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), out);
+  const std::string text = out.str();
+  const std::size_t at = text.find("name=\"marginal_P2\" type=\"nonlinear spring\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string material = text.substr(at, text.find("</discrete_material>", at) - at);
+  EXPECT_NE(material.find("<pt>1.5,0</pt>"), std::string::npos) << material;
+  EXPECT_NE(material.find("<pt>2.5,0.045</pt>"), std::string::npos) << material;
+  // The other groups keep the valve's law.
+  EXPECT_NE(text.find("name=\"marginal_P1\" type=\"nonlinear spring\""), std::string::npos);
 }
 
 TEST(ValveFebioExport, ChordToAMissingNodeIsAnInputErrorWithItsLine) {

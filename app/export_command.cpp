@@ -1,0 +1,73 @@
+// The export subcommand (see the header).
+#include "app/export_command.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <string>
+
+#include "app/exit_codes.hpp"
+#include "fem/core/check.hpp"
+#include "fem/io/atomic_file.hpp"
+#include "fem/io/scenario_reader.hpp"
+#include "fem/solver/simulation.hpp"
+#include "fem/valve/valve_export.hpp"
+#include "fem/valve/valve_scenario.hpp"
+
+namespace valveplan::app {
+namespace {
+
+std::string lowercase_extension(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+int run(const ExportOptions& options) {
+  const std::string extension = lowercase_extension(options.output);
+  if (extension != ".feb" && extension != ".inp" && extension != ".vtk")
+    throw fem::InputError(options.output.string(), 0,
+                          "unknown export format '" + extension +
+                              "' (supported: .feb FEBio 4, .inp Abaqus, .vtk legacy VTK)");
+  fem::Scenario scenario = fem::read_scenario(options.scenario);
+  if (!scenario.valve)
+    throw fem::ConfigError("valve",
+                           "export writes a valve: the scenario needs valve = "
+                           "\"builtin:...\" or a valve mesh file (it has mesh = ...)");
+  const fem::ValveModel valve = fem::load_valve(scenario);
+  scenario = fem::complete_valve_scenario(std::move(scenario), valve);
+  fem::validate_scenario(scenario, valve.mesh);
+  // The FEBio options are checked before any file is written.
+  const fem::ValveFebioOptions febio =
+      extension == ".feb" ? fem::febio_options_from_scenario(scenario) : fem::ValveFebioOptions{};
+  if (extension == ".feb") fem::write_valve_feb(valve, febio, options.output);
+  if (extension == ".inp") fem::write_valve_inp(valve, options.output);
+  if (extension == ".vtk") fem::write_valve_vtk(valve, options.output);
+  const std::filesystem::path side = options.output.string() + ".toml";
+  fem::write_valve_side_file(valve, side);
+  std::cout << options.output.string() << "\n" << side.string() << "\n";
+  return exit_success;
+}
+
+}  // namespace
+
+int run_export(const ExportOptions& options) {
+  try {
+    return run(options);
+  } catch (const fem::InputError& error) {
+    std::cerr << "valveplan: error: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const fem::ConfigError& error) {
+    std::cerr << "valveplan: error: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const fem::OutputError& error) {
+    std::cerr << "valveplan: error: " << error.what() << "\n";
+    return exit_output_error;
+  } catch (const std::exception& error) {
+    std::cerr << "valveplan: error: internal error: " << error.what() << "\n";
+    return exit_internal_error;
+  }
+}
+
+}  // namespace valveplan::app
