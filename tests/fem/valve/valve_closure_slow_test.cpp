@@ -10,13 +10,16 @@
 // CA); no leaflet passes through another or through itself (no pair of leaflet shells
 // crosses, fem/metrics/surface_intersections.hpp, and every interacting contact pair stays
 // apart); and the same valve written as .feb, .inp and .vtk and read back is in
-// equilibrium at that state with the same metrics within 1 %. Slow: minutes.
+// equilibrium at that state with the same metrics within 1 %. The default valve on the CT
+// skeleton of shared/data (a measured annulus) closes to a converged equilibrium, and the
+// prolapse valve split into triangles closes as the quad one does. Slow: minutes.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/model_builder.hpp"
@@ -36,10 +39,41 @@ struct Closure {
   SimulationResult result;
 };
 
-Closure close_valve(const std::string& name, const std::string& extra = "") {
+/// The valve with every quad split into two triangles along its shorter reference
+/// diagonal (the tri3 path, as an imported triangulated surface would take), sets kept:
+/// shell q's triangles are 2q and 2q + 1.
+ValveModel triangulated(const ValveModel& valve) {
+  ValveModel split = valve;
+  split.mesh.shells.clear();
+  const auto& nodes = valve.mesh.nodes;
+  for (const ShellElement& quad : valve.mesh.shells) {
+    EXPECT_TRUE(quad.is_quad());
+    const auto& n = quad.nodes;
+    const bool first = (nodes[n[2]] - nodes[n[0]]).norm() <= (nodes[n[3]] - nodes[n[1]]).norm();
+    if (first) {
+      split.mesh.shells.push_back(ShellElement{{n[0], n[1], n[2], -1}});
+      split.mesh.shells.push_back(ShellElement{{n[0], n[2], n[3], -1}});
+    } else {
+      split.mesh.shells.push_back(ShellElement{{n[0], n[1], n[3], -1}});
+      split.mesh.shells.push_back(ShellElement{{n[1], n[2], n[3], -1}});
+    }
+  }
+  for (auto& [name, shells] : split.mesh.shell_sets) {
+    std::vector<int> halves;
+    for (const int q : shells) halves.insert(halves.end(), {2 * q, 2 * q + 1});
+    shells = halves;
+  }
+  split.circumferential_divisions = 0;  // no longer the generator's grid
+  split.radial_divisions = 0;
+  return split;
+}
+
+Closure close_valve(const std::string& name, const std::string& extra = "",
+                    const std::function<ValveModel(const ValveModel&)>& remesh = {}) {
   Closure c;
   c.scenario = parse_scenario("valve = \"" + name + "\"\n" + extra, "closure.toml");
   c.valve = load_valve(c.scenario);
+  if (remesh) c.valve = remesh(c.valve);
   c.scenario = complete_valve_scenario(c.scenario, c.valve);
   validate_scenario(c.scenario, c.valve.mesh);
   c.result = simulate(c.scenario, c.valve.mesh);
@@ -256,6 +290,34 @@ TEST(ValveClosureSlow, ValveOnTheMeasuredAnnulusCloses) {
   EXPECT_EQ(m.crossings.size(), 0u);
   EXPECT_GT(m.s1_p95_kpa, 50.0);
   EXPECT_LT(m.s1_p95_kpa, 2000.0);
+}
+
+// The tri3 path at valve scale: the prolapse valve with every quad split in two (6,048
+// triangles on the same nodes) closes like the quad valve. Measured 2026-12-24: ROA 0.475
+// against 0.488 (-2.7 %), CA 0.846 against 0.865 (-2.2 %), S1 p95 403.0 against 393.5 kPa
+// (+2.4 %), 302 Newton against 237; 6 % leaves room for the path scatter (CA 0.857-0.874
+// over three quad paths). The dilated valve, whose CA is nearly all commissural folds,
+// differs more (CA -16 %; README, "Triangles").
+TEST(ValveClosureSlow, TriangulatedProlapseClosesAsTheQuadValve) {
+  const Closure quads = close_valve("builtin:prolapse");
+  const Closure triangles = close_valve("builtin:prolapse", "", triangulated);
+  ASSERT_TRUE(quads.result.converged) << quads.result.message;
+  ASSERT_TRUE(triangles.result.converged) << triangles.result.message;
+  ASSERT_EQ(triangles.valve.mesh.shells.size(), 2 * quads.valve.mesh.shells.size());
+  EXPECT_FALSE(triangles.valve.mesh.shells.front().is_quad());
+  const ClinicalMetrics& q = quads.result.metrics.back();
+  const ClinicalMetrics& t = triangles.result.metrics.back();
+  print_closure("prolapse, quads", quads);
+  print_closure("prolapse, triangles", triangles);
+  EXPECT_GT(t.roa.area_cm2, 0.4);
+  EXPECT_NEAR(t.roa.area_cm2, q.roa.area_cm2, 0.06 * q.roa.area_cm2);
+  EXPECT_NEAR(t.contact.area_cm2, q.contact.area_cm2, 0.06 * q.contact.area_cm2);
+  EXPECT_NEAR(t.s1_p95_kpa, q.s1_p95_kpa, 0.06 * q.s1_p95_kpa);
+  EXPECT_NEAR(t.e1_p95, q.e1_p95, 0.06 * q.e1_p95);
+  EXPECT_GT(highest_above_annulus(triangles, triangles.result.positions.back(), "P2"), 0.0);
+  expect_wrap_converged_and_regions_add_up(t);
+  EXPECT_GT(closest_pair(triangles, triangles.result.positions.back()), 0.05);
+  EXPECT_EQ(t.crossings.size(), 0u);
 }
 
 }  // namespace
