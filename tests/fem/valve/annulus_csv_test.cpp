@@ -26,18 +26,6 @@ const std::filesystem::path data_folder =
 const std::filesystem::path annulus_file = data_folder / "annulus_mm.csv";
 const std::filesystem::path papillary_file = data_folder / "papillary_mm.csv";
 
-// Distance from p to the closed polyline `loop` [mm].
-double distance_to_loop(const Vec3& p, const std::vector<Vec3>& loop) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < loop.size(); ++k) {
-    const Vec3 a = loop[k], b = loop[(k + 1) % loop.size()];
-    const double length2 = (b - a).squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp((p - a).dot(b - a) / length2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (a + t * (b - a))).norm());
-  }
-  return best;
-}
-
 // Length of the leaflet along the anterior midpoint's column [mm].
 double anterior_midpoint_height(const ValveModel& valve) {
   const int column = valve.landmarks.anterior_midpoint;
@@ -119,7 +107,7 @@ TEST_F(MeasuredValveTest, AnnulusNodesLieOnTheMeasuredLoop) {
   double perimeter = 0.0;
   for (size_t k = 0; k < loop.size(); ++k) {
     const Vec3 p = valve().mesh.nodes[loop[k]];
-    EXPECT_LT(distance_to_loop(p, skeleton().annulus), 1e-9);
+    EXPECT_LT(test::distance_to_loop(p, skeleton().annulus), 1e-9);
     perimeter += (valve().mesh.nodes[loop[(k + 1) % loop.size()]] - p).norm();
   }
   EXPECT_NEAR(perimeter, 120.5, 0.3);
@@ -136,7 +124,7 @@ TEST_F(MeasuredValveTest, CommissuralRefinementAddsColumnsOnTheMeasuredLoop) {
   // Two arcs, each with two 5.5 mm zones at a third of the 1 mm spacing.
   EXPECT_NEAR(refined.circumferential_divisions, uniform.circumferential_divisions + 44, 1);
   for (const int node : refined.landmarks.annulus_loop)
-    EXPECT_LT(distance_to_loop(refined.mesh.nodes[node], skeleton().annulus), 1e-9);
+    EXPECT_LT(test::distance_to_loop(refined.mesh.nodes[node], skeleton().annulus), 1e-9);
   for (const ShellElement& e : refined.mesh.shells) {
     EXPECT_GT(test::shell_area(refined.mesh, e), 0.03);
     EXPECT_TRUE(test::quad_unfolded(refined.mesh, e));

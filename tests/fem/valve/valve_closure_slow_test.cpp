@@ -29,6 +29,7 @@
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_import.hpp"
 #include "fem/valve/valve_scenario.hpp"
+#include "tests/fem/valve/valve_mesh_checks.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -272,16 +273,8 @@ TEST(ValveClosureSlow, ValveOnTheMeasuredAnnulusCloses) {
   const VectorXd& x = c.result.positions.back();
   print_closure("normal on the CT annulus", c);
   const std::vector<Vec3> loop = read_annulus_csv(folder + "annulus_mm.csv");
-  for (const int node : c.valve.landmarks.annulus_loop) {
-    double nearest = 1e300;
-    for (size_t k = 0; k < loop.size(); ++k) {
-      const Vec3 a = loop[k], b = loop[(k + 1) % loop.size()];
-      const double t =
-          std::clamp((x.segment<3>(3 * node) - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-      nearest = std::min(nearest, (x.segment<3>(3 * node) - (a + t * (b - a))).norm());
-    }
-    EXPECT_LT(nearest, 1e-9);  // pinned on the measured loop
-  }
+  for (const int node : c.valve.landmarks.annulus_loop)  // pinned on the measured loop
+    EXPECT_LT(test::distance_to_loop(x.segment<3>(3 * node), loop), 1e-9);
   EXPECT_GT(m.roa.area_cm2, 0.2);
   EXPECT_NEAR(m.roa.area_cm2 / m.coaptation_gap.area_cm2, 1.0, 0.25);
   EXPECT_GT(m.contact.area_cm2, 0.1);

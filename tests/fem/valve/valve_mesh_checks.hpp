@@ -1,10 +1,13 @@
 // Checks shared by the valve tests: surface topology (manifold edges, consistent element
-// orientation, boundary loops), element areas and normals, set partitions. Header-only,
+// orientation, boundary loops), element areas and normals, set partitions, distance to a
+// polyline loop. Header-only,
 // computed independently of the generator's own bookkeeping (from shells and nodes only).
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -111,6 +114,18 @@ inline bool same_cycle(std::vector<int> loop, const std::vector<int>& expected) 
     std::reverse(loop.begin(), loop.end());
   }
   return false;
+}
+
+/// Distance from p to the closed polyline `loop` [mm].
+inline double distance_to_loop(const fem::Vec3& p, const std::vector<fem::Vec3>& loop) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const fem::Vec3 a = loop[k], b = loop[(k + 1) % loop.size()];
+    const double length2 = (b - a).squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((p - a).dot(b - a) / length2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (a + t * (b - a))).norm());
+  }
+  return best;
 }
 
 }  // namespace valveplan::test
