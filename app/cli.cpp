@@ -38,8 +38,10 @@ int run_cli(int argc, char** argv) {
 
   InfoOptions info;
   CLI::App* info_command =
-      app.add_subcommand("info", "Read a mesh file (.inp, .vtk) and print its contents");
-  info_command->add_option("mesh", info.mesh, "Mesh file")->required();
+      app.add_subcommand("info",
+                         "Read a mesh file (.inp, .vtk, .vtp, .feb) or a scenario's "
+                         "valve or mesh (.toml) and print its contents");
+  info_command->add_option("file", info.mesh, "Mesh file or scenario")->required();
   info_command->add_flag("--json", info.json, "Print a JSON object");
 
   ExportOptions exported;

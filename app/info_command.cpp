@@ -1,6 +1,8 @@
 // The info subcommand (see the header).
 #include "app/info_command.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +10,8 @@
 #include "app/exit_codes.hpp"
 #include "fem/core/check.hpp"
 #include "fem/io/mesh_reader.hpp"
+#include "fem/io/scenario_reader.hpp"
+#include "fem/valve/valve_scenario.hpp"
 
 namespace valveplan::app {
 namespace {
@@ -39,8 +43,10 @@ nlohmann::json describe(const std::filesystem::path& file, const fem::Mesh& mesh
 }
 
 void print_text(const nlohmann::json& report) {
-  std::cout << "mesh:       " << report["mesh"].get<std::string>() << "\n"
-            << "nodes:      " << report["nodes"] << "\n"
+  std::cout << "mesh:       " << report["mesh"].get<std::string>() << "\n";
+  if (report.contains("valve"))
+    std::cout << "valve:      " << report["valve"].get<std::string>() << "\n";
+  std::cout << "nodes:      " << report["nodes"] << "\n"
             << "quads:      " << report["quads"] << "\n"
             << "triangles:  " << report["triangles"] << "\n"
             << "springs:    " << report["springs"] << "\n";
@@ -58,18 +64,37 @@ void print_text(const nlohmann::json& report) {
   }
 }
 
+// The mesh of `file`: a mesh file, or a scenario's (the valve it generates or imports, or
+// its mesh file), with the valve's name when there is one.
+fem::Mesh read_input(const std::filesystem::path& file, std::string* valve_name) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".toml") return fem::read_mesh(file);
+  const fem::Scenario scenario = fem::read_scenario(file);
+  if (!scenario.valve) return fem::read_mesh(scenario.mesh);
+  fem::ValveModel valve = fem::load_valve(scenario);
+  *valve_name = valve.name;
+  return std::move(valve.mesh);
+}
+
 }  // namespace
 
 int run_info(const InfoOptions& options) {
   try {
-    const fem::Mesh mesh = fem::read_mesh(options.mesh);
-    const nlohmann::json report = describe(options.mesh, mesh);
+    std::string valve_name;
+    const fem::Mesh mesh = read_input(options.mesh, &valve_name);
+    nlohmann::json report = describe(options.mesh, mesh);
+    if (!valve_name.empty()) report["valve"] = valve_name;
     if (options.json)
       std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else
       print_text(report);
     return exit_success;
   } catch (const fem::InputError& error) {
+    std::cerr << "valveplan: error: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const fem::ConfigError& error) {
     std::cerr << "valveplan: error: " << error.what() << "\n";
     return exit_bad_input;
   } catch (const std::exception& error) {

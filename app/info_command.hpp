@@ -1,6 +1,7 @@
-// `valveplan info MESH`: reads a mesh file with the same checks as `simulate` and prints
-// what it holds: counts of nodes, quads, triangles, springs, the bounding box and the
-// named sets with their sizes.
+// `valveplan info FILE`: reads a mesh file, or a scenario (.toml: the valve it generates or
+// imports, or its mesh file), with the same checks as `simulate`, and prints what the mesh
+// holds: counts of nodes, quads, triangles, springs, the bounding box and the named sets
+// with their sizes (and the valve's name for a valve scenario).
 #pragma once
 
 #include <filesystem>
@@ -8,7 +9,7 @@
 namespace valveplan::app {
 
 struct InfoOptions {
-  std::filesystem::path mesh;
+  std::filesystem::path mesh;  ///< a mesh file or a scenario (.toml)
   bool json = false;  ///< print one JSON object instead of text
 };
 

@@ -214,6 +214,25 @@ TEST_F(ProgramTest, InfoPrintsCountsAndSets) {
   const ProgramRun bad = run("info " + (folder_ / "none.vtk").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("none.vtk"), std::string::npos);
+  // A scenario: its mesh file, or the valve it generates.
+  const ProgramRun plate = run("info " + scenario("").string() + " --json");
+  ASSERT_EQ(plate.exit_code, 0) << plate.err;
+  EXPECT_EQ(nlohmann::json::parse(plate.out)["quads"], 4);
+  const std::filesystem::path valve =
+      write("valve.toml", "valve = \"builtin:normal\"\n[generator]\nmesh_size = 2\n");
+  const ProgramRun generated = run("info " + valve.string() + " --json");
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const nlohmann::json described = nlohmann::json::parse(generated.out);
+  EXPECT_EQ(described["valve"], "builtin:normal");
+  EXPECT_GT(described["quads"].get<int>(), 500);
+  EXPECT_EQ(described["springs"], 50);
+  EXPECT_GT(described["node_sets"]["annulus"].get<int>(), 40);
+  const ProgramRun text_valve = run("info " + valve.string());
+  EXPECT_NE(text_valve.out.find("valve:      builtin:normal"), std::string::npos) << text_valve.out;
+  const ProgramRun bad_key = run(
+      "info " + write("bad.toml", "valve = \"builtin:normal\"\n[generator]\nmesh = 1\n").string());
+  EXPECT_EQ(bad_key.exit_code, 2);
+  EXPECT_NE(bad_key.err.find("generator.mesh"), std::string::npos) << bad_key.err;
 }
 
 TEST_F(ProgramTest, MissingMeasuredAnnulusFileIsNamed) {
