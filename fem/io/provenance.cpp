@@ -2,6 +2,10 @@
 #include "fem/io/provenance.hpp"
 
 #include <ctime>
+#include <system_error>
+
+#include "fem/core/check.hpp"
+#include "fem/io/sha256.hpp"
 
 namespace valveplan::fem {
 
@@ -28,6 +32,28 @@ std::string utc_timestamp() {
   char buffer[32];
   std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return buffer;
+}
+
+std::vector<InputFile> input_files(const Scenario& scenario) {
+  std::vector<InputFile> files;
+  const auto add = [&](const char* role, const std::filesystem::path& path) {
+    if (path.empty()) return;
+    InputFile file{role, path, "unreadable"};
+    try {
+      file.sha256 = file_sha256(path);
+    } catch (const InputError&) {
+    }
+    files.push_back(file);
+  };
+  std::error_code error;
+  if (std::filesystem::is_regular_file(scenario.source, error)) add("scenario", scenario.source);
+  add("mesh", scenario.mesh);
+  if (scenario.valve) {
+    add("landmarks", scenario.valve->landmarks);
+    add("annulus", scenario.valve->annulus_file);
+    add("papillary", scenario.valve->papillary_file);
+  }
+  return files;
 }
 
 }  // namespace valveplan::fem

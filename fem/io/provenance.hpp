@@ -1,8 +1,12 @@
-// What produced a result: program version, git revision, time, input paths and the
-// scenario text. Written into result.h5 (/provenance) and summary.json.
+// What produced a result: program version, git revision, time, the input files with their
+// SHA-256 and the scenario text. Written into result.h5 (/provenance) and summary.json.
 #pragma once
 
+#include <filesystem>
 #include <string>
+#include <vector>
+
+#include "fem/io/scenario.hpp"
 
 namespace valveplan::fem {
 
@@ -15,5 +19,18 @@ std::string program_git_hash();
 
 /// Current UTC time as ISO 8601 ("2024-05-01T12:00:00Z").
 std::string utc_timestamp();
+
+/// One file a run read, and its fingerprint.
+struct InputFile {
+  std::string role;  ///< "scenario", "mesh", "landmarks", "annulus" or "papillary"
+  std::filesystem::path path;
+  std::string sha256;  ///< 64 hex digits; "unreadable" when the file cannot be read now
+};
+
+/// The files a scenario reads, in the order above: the scenario file (when it is one), the
+/// mesh or valve mesh file, the valve's side file, the measured annulus and papillary CSVs
+/// (those the scenario names), each hashed now (the results are written after the run, so
+/// a file changed in between shows a digest that differs from what was read).
+std::vector<InputFile> input_files(const Scenario& scenario);
 
 }  // namespace valveplan::fem

@@ -97,6 +97,11 @@ void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view
   h5.set_attribute("/provenance", "created", utc_timestamp());
   h5.set_attribute("/provenance", "scenario_path", scenario.source.string());
   h5.set_attribute("/provenance", "mesh_path", scenario.mesh.string());
+  for (const InputFile& file : input_files(scenario)) {  // scenario_path, mesh_path above
+    if (file.role != "scenario" && file.role != "mesh")
+      h5.set_attribute("/provenance", file.role + "_path", file.path.string());
+    h5.set_attribute("/provenance", file.role + "_sha256", file.sha256);
+  }
 }
 
 }  // namespace

@@ -106,6 +106,10 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
   summary["scenario"] = scenario.source.string();
   summary["mesh"] = scenario.valve && scenario.valve->builtin ? scenario.valve->source
                                                              : scenario.mesh.string();
+  json inputs = json::array();
+  for (const InputFile& file : input_files(scenario))
+    inputs.push_back({{"role", file.role}, {"path", file.path.string()}, {"sha256", file.sha256}});
+  summary["inputs"] = inputs;
   int quads = 0;
   for (const ShellElement& shell : mesh.shells) quads += shell.is_quad() ? 1 : 0;
   summary["mesh_counts"] = {{"nodes", mesh.node_count()},

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fem/io/sha256.hpp"
+
 namespace valveplan::app {
 namespace {
 
@@ -304,6 +306,14 @@ TEST_F(ProgramTest, UnloadedPlateConvergesAndWritesResults) {
   EXPECT_TRUE(std::filesystem::exists(output_ / "result.h5"));
   EXPECT_NE(read_file(output_ / "result.xdmf").find("result.h5:/steps/0/positions"),
             std::string::npos);
+  // Provenance: the files read, each with its SHA-256.
+  const nlohmann::json& inputs = summary["inputs"];
+  ASSERT_EQ(inputs.size(), 2u) << inputs.dump();
+  EXPECT_EQ(inputs[0]["role"], "scenario");
+  EXPECT_EQ(inputs[0]["sha256"], fem::sha256_hex(read_file(folder_ / "scenario.toml")));
+  EXPECT_EQ(inputs[1]["role"], "mesh");
+  EXPECT_EQ(inputs[1]["path"], (folder_ / "plate.inp").string());
+  EXPECT_EQ(inputs[1]["sha256"], fem::sha256_hex(read_file(folder_ / "plate.inp")));
 }
 
 TEST_F(ProgramTest, UnconvergedRunWritesFailedResultsAndExitsOne) {

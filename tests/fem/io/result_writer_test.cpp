@@ -336,6 +336,8 @@ TEST_F(ResultWriterTest, StepDatasetsRoundTripWithFieldsSplitByTopology) {
             (std::vector<double>{3.0}));
   EXPECT_EQ(h5.string_dataset("/provenance/scenario"), scenario_text_);
   EXPECT_EQ(h5.string_attribute("/provenance", "mesh_path"), "case/valve.inp");
+  // Each input file's SHA-256 beside it; this test's mesh file does not exist.
+  EXPECT_EQ(h5.string_attribute("/provenance", "mesh_sha256"), "unreadable");
   EXPECT_FALSE(h5.string_attribute("/provenance", "version").empty());
 }
 
