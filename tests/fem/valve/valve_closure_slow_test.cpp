@@ -259,10 +259,10 @@ TEST(ValveClosureSlow, DilatedValveLeaks) {
 // papillary points, `[generator] annulus_file / papillary_file`) closes to a converged
 // equilibrium with its annulus pinned on the measured loop. It leaks (ROA 0.72 cm^2): the
 // CT's papillary points lie 8 mm further posterior than the generator's tips, so the
-// chords, taut in the open reference, tether the posterior leaflet, and the default
-// leaflets are short for a loop 21 % longer than the parametric one (README, "A measured
-// annulus"). Its ROA agrees with the coaptation gap, and no leaflet passes through
-// another.
+// chords, taut in the open reference, hold the posterior free edge back while the
+// anterior one rides up, and the default leaflets are short for a loop 21 % longer than
+// the parametric one (README, "A measured annulus"). Its ROA agrees with the coaptation
+// gap, and no leaflet passes through another.
 TEST(ValveClosureSlow, ValveOnTheMeasuredAnnulusCloses) {
   const std::string folder = std::string(VALVEPLAN_SHARED_DATA_DIR) + "/mitral_skeleton_ct/";
   const Closure c = close_valve("builtin:normal", "[generator]\nannulus_file = \"" + folder +
