@@ -30,10 +30,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/benchmark_arguments.hpp"
 #include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/io/result_writer.hpp"
@@ -218,6 +220,19 @@ int main(int argc, char** argv) {
   std::string out, settings, save_state, load_state, pairs;
   bool roa_variants = false;
   bool fold_map = false;
+  const std::string usage =
+      "usage: valveplan-bench-closure [--valve NAME] [--mesh-size MM] [--damping C]\n"
+      "  [--increment DT] [--rounds N] [--log on|off] [--log-every N] [--out DIR]\n"
+      "  [--samples N] [--set \"generator_key = value\"]... [--save-state FILE]\n"
+      "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
+      "  [--pairs points|elements] [--held-factor N]   (see the file comment)\n";
+  if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
+          argc, argv,
+          {"--valve", "--mesh-size", "--damping", "--increment", "--rounds", "--log", "--log-every",
+           "--out", "--samples", "--set", "--save-state", "--load-state", "--roa-variants",
+           "--fold-map", "--pairs", "--held-factor"},
+          "valveplan-bench-closure", usage))
+    return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;

@@ -11,10 +11,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/benchmark_arguments.hpp"
 #include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/core/shape_meshes.hpp"
@@ -95,6 +97,12 @@ int main(int argc, char** argv) {
   std::vector<ElementShape> shapes{ElementShape::quad};
   double damping = 0.0, increment = 1.0;
   bool contact = false;
+  if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
+          argc, argv, {"--divisions", "--damping", "--contact", "--increment", "--shape"},
+          "valveplan-bench-inflation",
+          "usage: valveplan-bench-inflation [--shape quad|triangle] [--divisions 10,20,41]\n"
+          "  [--damping C] [--increment DT] [--contact on|off]\n"))
+    return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--divisions") divisions = parse_list(value);

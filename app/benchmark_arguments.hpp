@@ -1,0 +1,20 @@
+// The benchmarks' command lines (app/bench_*.cpp): options that each take one value.
+// A typo must not run the default benchmark instead, so an unknown option or a missing
+// value is refused with the usage.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace valveplan::app {
+
+/// Checks argv[1..] as "--option value" pairs against `known`. Returns nothing when the
+/// arguments are fine; otherwise the exit code, after printing: 0 for --help / -h (the
+/// usage on stdout), 2 for an unknown option or a missing value (a message naming it and
+/// the usage on stderr). `program` names the benchmark in messages.
+std::optional<int> check_benchmark_arguments(int argc, const char* const* argv,
+                                             const std::vector<std::string>& known,
+                                             const std::string& program, const std::string& usage);
+
+}  // namespace valveplan::app
