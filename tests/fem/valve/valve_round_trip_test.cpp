@@ -11,6 +11,7 @@
 #include "fem/core/check.hpp"
 #include "fem/io/febio_reader.hpp"
 #include "fem/io/scenario_reader.hpp"
+#include "fem/valve/annulus_csv.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_import.hpp"
@@ -59,6 +60,25 @@ TEST_P(ValveRoundTrip, GeneratedValveWithSideFileIsTheSame) {
     EXPECT_EQ(read.name, valve->name);
     test::expect_same_valve(read, *valve, 1e-9);
   }
+}
+
+// A valve on the measured CT skeleton: scanner coordinates and a valve frame that is not
+// the identity, through each format and its side file.
+TEST_P(ValveRoundTrip, ValveOnTheMeasuredAnnulusIsTheSame) {
+  const std::string folder = std::string(VALVEPLAN_SHARED_DATA_DIR) + "/mitral_skeleton_ct/";
+  const ValveModel valve =
+      builtin_valve("builtin:prolapse", {},
+                    read_valve_skeleton(folder + "annulus_mm.csv", folder + "papillary_mm.csv"));
+  ASSERT_GT((valve.landmarks.frame.axes - Mat3::Identity()).norm(), 0.1);
+  const std::filesystem::path mesh = file("measured");
+  const std::filesystem::path side = folder_.path() / "measured.toml";
+  write(valve, mesh);
+  write_valve_side_file(valve, side);
+  const ValveModel read = read_valve(mesh, side);
+  EXPECT_EQ(read.name, valve.name);
+  test::expect_same_valve(read, valve, 1e-9);
+  EXPECT_LT((read.landmarks.frame.axes - valve.landmarks.frame.axes).norm(), 1e-9);
+  EXPECT_LT((read.landmarks.frame.origin - valve.landmarks.frame.origin).norm(), 1e-9);
 }
 
 TEST_P(ValveRoundTrip, GeneratedValveWithoutSideFileKeepsMeshAndAnnulus) {
