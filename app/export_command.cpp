@@ -1,15 +1,14 @@
 // The export subcommand (see the header).
 #include "app/export_command.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <iostream>
 #include <string>
 
+#include "app/command_errors.hpp"
 #include "app/exit_codes.hpp"
 #include "fem/core/check.hpp"
-#include "fem/io/atomic_file.hpp"
 #include "fem/io/scenario_reader.hpp"
+#include "fem/io/text_parsing.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -17,15 +16,8 @@
 namespace valveplan::app {
 namespace {
 
-std::string lowercase_extension(const std::filesystem::path& file) {
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 int run(const ExportOptions& options) {
-  const std::string extension = lowercase_extension(options.output);
+  const std::string extension = fem::to_lower(options.output.extension().string());
   if (extension != ".feb" && extension != ".inp" && extension != ".vtk")
     throw fem::InputError(options.output.string(), 0,
                           "unknown export format '" + extension +
@@ -53,21 +45,7 @@ int run(const ExportOptions& options) {
 }  // namespace
 
 int run_export(const ExportOptions& options) {
-  try {
-    return run(options);
-  } catch (const fem::InputError& error) {
-    std::cerr << "valveplan: error: " << error.what() << "\n";
-    return exit_bad_input;
-  } catch (const fem::ConfigError& error) {
-    std::cerr << "valveplan: error: " << error.what() << "\n";
-    return exit_bad_input;
-  } catch (const fem::OutputError& error) {
-    std::cerr << "valveplan: error: " << error.what() << "\n";
-    return exit_output_error;
-  } catch (const std::exception& error) {
-    std::cerr << "valveplan: error: internal error: " << error.what() << "\n";
-    return exit_internal_error;
-  }
+  return run_reporting_errors([&] { return run(options); });
 }
 
 }  // namespace valveplan::app

@@ -1,16 +1,15 @@
 // The info subcommand (see the header).
 #include "app/info_command.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/command_errors.hpp"
 #include "app/exit_codes.hpp"
-#include "fem/core/check.hpp"
 #include "fem/io/mesh_reader.hpp"
 #include "fem/io/scenario_reader.hpp"
+#include "fem/io/text_parsing.hpp"
 #include "fem/valve/valve_scenario.hpp"
 
 namespace valveplan::app {
@@ -67,10 +66,7 @@ void print_text(const nlohmann::json& report) {
 // The mesh of `file`: a mesh file, or a scenario's (the valve it generates or imports, or
 // its mesh file), with the valve's name when there is one.
 fem::Mesh read_input(const std::filesystem::path& file, std::string* valve_name) {
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".toml") return fem::read_mesh(file);
+  if (fem::to_lower(file.extension().string()) != ".toml") return fem::read_mesh(file);
   const fem::Scenario scenario = fem::read_scenario(file);
   if (!scenario.valve) return fem::read_mesh(scenario.mesh);
   fem::ValveModel valve = fem::load_valve(scenario);
@@ -81,7 +77,7 @@ fem::Mesh read_input(const std::filesystem::path& file, std::string* valve_name)
 }  // namespace
 
 int run_info(const InfoOptions& options) {
-  try {
+  return run_reporting_errors([&] {
     std::string valve_name;
     const fem::Mesh mesh = read_input(options.mesh, &valve_name);
     nlohmann::json report = describe(options.mesh, mesh);
@@ -91,16 +87,7 @@ int run_info(const InfoOptions& options) {
     else
       print_text(report);
     return exit_success;
-  } catch (const fem::InputError& error) {
-    std::cerr << "valveplan: error: " << error.what() << "\n";
-    return exit_bad_input;
-  } catch (const fem::ConfigError& error) {
-    std::cerr << "valveplan: error: " << error.what() << "\n";
-    return exit_bad_input;
-  } catch (const std::exception& error) {
-    std::cerr << "valveplan: error: internal error: " << error.what() << "\n";
-    return exit_internal_error;
-  }
+  });
 }
 
 }  // namespace valveplan::app
