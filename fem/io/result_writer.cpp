@@ -89,7 +89,8 @@ void write_states(Hdf5Writer& h5, const Mesh& mesh, const SimulationResult& resu
   }
 }
 
-void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view scenario_text) {
+void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view scenario_text,
+                      const std::vector<InputFile>& inputs) {
   h5.create_group("/provenance");
   h5.write_string("/provenance/scenario", scenario_text);
   h5.set_attribute("/provenance", "version", program_version());
@@ -97,7 +98,7 @@ void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view
   h5.set_attribute("/provenance", "created", utc_timestamp());
   h5.set_attribute("/provenance", "scenario_path", scenario.source.string());
   h5.set_attribute("/provenance", "mesh_path", scenario.mesh.string());
-  for (const InputFile& file : input_files(scenario)) {  // scenario_path, mesh_path above
+  for (const InputFile& file : inputs) {  // scenario_path, mesh_path above
     if (file.role != "scenario" && file.role != "mesh")
       h5.set_attribute("/provenance", file.role + "_path", file.path.string());
     h5.set_attribute("/provenance", file.role + "_sha256", file.sha256);
@@ -108,7 +109,7 @@ void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view
 
 void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenario,
                        std::string_view scenario_text, const Mesh& mesh,
-                       const SimulationResult& result) {
+                       const SimulationResult& result, const std::vector<InputFile>& inputs) {
   const ResultLayout layout = make_result_layout(scenario, mesh, result);
   const std::filesystem::path temporary = temporary_path_for(file);
   try {
@@ -117,7 +118,7 @@ void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenar
     h5.set_attribute("/", "version", program_version());
     write_mesh(h5, mesh, layout);
     write_states(h5, mesh, result, layout);
-    write_provenance(h5, scenario, scenario_text);
+    write_provenance(h5, scenario, scenario_text, inputs);
     h5.close();
   } catch (...) {
     std::error_code ignored;
@@ -130,11 +131,12 @@ void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenar
 void write_results(const std::filesystem::path& directory, const Scenario& scenario,
                    std::string_view scenario_text, const Mesh& mesh,
                    const SimulationResult& result) {
-  write_result_hdf5(directory / result_file_name, scenario, scenario_text, mesh, result);
+  const std::vector<InputFile> inputs = input_files(scenario);
+  write_result_hdf5(directory / result_file_name, scenario, scenario_text, mesh, result, inputs);
   write_text_atomically(
       directory / xdmf_file_name,
       make_xdmf(mesh, make_result_layout(scenario, mesh, result), result_file_name));
-  write_summary(directory / summary_file_name, scenario, mesh, result);
+  write_summary(directory / summary_file_name, scenario, mesh, result, inputs);
 }
 
 }  // namespace valveplan::fem

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "fem/core/mesh.hpp"
+#include "fem/io/provenance.hpp"
 #include "fem/io/scenario.hpp"
 #include "fem/solver/simulation.hpp"
 
@@ -33,14 +34,17 @@ inline constexpr const char* summary_file_name = "summary.json";
 ///    triangles/ (T) — the field
 ///    datasets only when the simulation returned fields for that state;
 ///  - /provenance: string dataset scenario (the TOML text), attributes version,
-///    git_hash, created (UTC), scenario_path, mesh_path.
+///    git_hash, created (UTC), scenario_path, mesh_path, and per file of `inputs`
+///    (input_files(scenario), provenance.hpp) <role>_sha256 (and <role>_path for those
+///    other than the scenario and the mesh).
 /// Throws OutputError when the file cannot be written (the target is then untouched).
 void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenario,
                        std::string_view scenario_text, const Mesh& mesh,
-                       const SimulationResult& result);
+                       const SimulationResult& result, const std::vector<InputFile>& inputs);
 
 /// Writes result.h5, then result.xdmf, then summary.json into `directory` (which must
-/// exist), each atomically; summary.json last, so its presence means a complete set.
+/// exist), each atomically; summary.json last, so its presence means a complete set. The
+/// input files are hashed once, for both result.h5 and summary.json.
 void write_results(const std::filesystem::path& directory, const Scenario& scenario,
                    std::string_view scenario_text, const Mesh& mesh,
                    const SimulationResult& result);

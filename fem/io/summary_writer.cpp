@@ -95,7 +95,7 @@ nlohmann::json metrics_json(const ClinicalMetrics& metrics, const MetricsSpec& s
 }
 
 nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
-                            const SimulationResult& result) {
+                            const SimulationResult& result, const std::vector<InputFile>& inputs) {
   using nlohmann::json;
   json summary;
   summary["status"] = result.converged ? "converged" : "failed";
@@ -106,10 +106,10 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
   summary["scenario"] = scenario.source.string();
   summary["mesh"] = scenario.valve && scenario.valve->builtin ? scenario.valve->source
                                                              : scenario.mesh.string();
-  json inputs = json::array();
-  for (const InputFile& file : input_files(scenario))
-    inputs.push_back({{"role", file.role}, {"path", file.path.string()}, {"sha256", file.sha256}});
-  summary["inputs"] = inputs;
+  json files = json::array();
+  for (const InputFile& file : inputs)
+    files.push_back({{"role", file.role}, {"path", file.path.string()}, {"sha256", file.sha256}});
+  summary["inputs"] = files;
   int quads = 0;
   for (const ShellElement& shell : mesh.shells) quads += shell.is_quad() ? 1 : 0;
   summary["mesh_counts"] = {{"nodes", mesh.node_count()},
@@ -178,9 +178,9 @@ nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
 }
 
 void write_summary(const std::filesystem::path& file, const Scenario& scenario, const Mesh& mesh,
-                   const SimulationResult& result) {
+                   const SimulationResult& result, const std::vector<InputFile>& inputs) {
   write_text_atomically(file,
-                        make_summary(scenario, mesh, result)
+                        make_summary(scenario, mesh, result, inputs)
                                 .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
                             "\n");
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fem/core/mesh.hpp"
+#include "fem/io/provenance.hpp"
 #include "fem/io/scenario.hpp"
 #include "fem/solver/simulation.hpp"
 
@@ -26,9 +27,10 @@ namespace valveplan::fem {
 ///    empty; null values when there is no converged state or the set is not in the mesh;
 ///  - valve scenarios: valve (its source); with metrics enabled, at the final state
 ///    roa_cm2, contact_area_cm2 (CA over both faces), e1_p95 [-], s1_p95_kpa (nulls
-///    without a converged state), and metrics: one metrics_json() per converged state.
+///    without a converged state), and metrics: one metrics_json() per converged state;
+///  - inputs: [{role, path, sha256}] of `inputs` (input_files(scenario), provenance.hpp).
 nlohmann::json make_summary(const Scenario& scenario, const Mesh& mesh,
-                            const SimulationResult& result);
+                            const SimulationResult& result, const std::vector<InputFile>& inputs);
 
 /// The metrics of one state: {step, roa: {area_cm2, regions: [{area_cm2, centroid_mm,
 /// cells}], message, seconds}, contact_area: {area_cm2, one_sided_area_cm2,
@@ -43,6 +45,6 @@ double max_displacement(const Mesh& mesh, const VectorXd& positions, const std::
 
 /// Writes make_summary(...) as indented JSON to `file`, atomically. Throws OutputError.
 void write_summary(const std::filesystem::path& file, const Scenario& scenario, const Mesh& mesh,
-                   const SimulationResult& result);
+                   const SimulationResult& result, const std::vector<InputFile>& inputs);
 
 }  // namespace valveplan::fem

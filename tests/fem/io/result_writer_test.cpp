@@ -429,7 +429,7 @@ TEST_F(ResultWriterTest, SummaryCarriesCrossingsSeedCellsAndRegionalContactArea)
   metrics.roa.seed_cells = 7;
   metrics.contact_regions_cm2 = {{"A2", 0.125}, {"P2", 0.25}};
   result_.metrics = {ClinicalMetrics{}, metrics};
-  const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
+  const nlohmann::json summary = make_summary(scenario_, mesh_, result_, input_files(scenario_));
   EXPECT_EQ(summary["crossing_shell_pairs"], 2);  // the final state's
   EXPECT_DOUBLE_EQ(summary["roa_cm2"].get<double>(), 0.25);
   ASSERT_EQ(summary["metrics"].size(), 2u);
@@ -454,7 +454,7 @@ TEST_F(ResultWriterTest, SummaryCarriesTheCoaptationGapWhenComputed) {
   metrics.coaptation_seconds = 0.25;
   metrics.coaptation_gap.highest_b = 6.5;  // P2 billowing; the anterior side never crossed
   result_.metrics = {ClinicalMetrics{}, metrics};
-  const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
+  const nlohmann::json summary = make_summary(scenario_, mesh_, result_, input_files(scenario_));
   EXPECT_DOUBLE_EQ(summary["coaptation_gap_cm2"].get<double>(), 0.0175);  // the final state's
   const nlohmann::json& gap = summary["metrics"][1]["coaptation_gap"];
   EXPECT_DOUBLE_EQ(gap["area_cm2"].get<double>(), 0.0175);
@@ -467,12 +467,13 @@ TEST_F(ResultWriterTest, SummaryCarriesTheCoaptationGapWhenComputed) {
   EXPECT_TRUE(gap["billow_mm"]["anterior"].is_null());
   EXPECT_TRUE(summary["metrics"][0]["coaptation_gap"].is_null());  // not computed there
   result_.metrics = {metrics, ClinicalMetrics{}};
-  EXPECT_TRUE(make_summary(scenario_, mesh_, result_)["coaptation_gap_cm2"].is_null());
+  EXPECT_TRUE(make_summary(scenario_, mesh_, result_, input_files(scenario_))["coaptation_gap_cm2"]
+                  .is_null());
 }
 
 TEST_F(ResultWriterTest, SummaryUsesTheReportedSetsOnly) {
   scenario_.report_node_sets = {"annulus"};
-  const nlohmann::json summary = make_summary(scenario_, mesh_, result_);
+  const nlohmann::json summary = make_summary(scenario_, mesh_, result_, input_files(scenario_));
   EXPECT_EQ(summary["max_displacement_mm"].size(), 1u);
   EXPECT_DOUBLE_EQ(summary["max_displacement_mm"]["annulus"].get<double>(), 2.0);
 }
