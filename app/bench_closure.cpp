@@ -8,6 +8,7 @@
 //                           [--samples N] [--set "generator_key = value"]...
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 //                           [--pairs points|elements] [--held-factor N]
+//                           [--scenario FILE] [--trace-steps FILE]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -19,6 +20,11 @@
 // --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
 // closure and prints those two for a saved state of the same valve and mesh (or, with
 // FILE = reference, for the open reference).
+// --scenario FILE closes that scenario (a valve scenario, docs/scenario.md) instead of the
+// one --valve, --mesh-size and --set write. Every run prints how its pseudo-transient steps
+// went (how many the step limits and the trust radius cut, how many ran at a damping factor
+// above 3, were rejected, admitted contact pairs, factorized); --trace-steps FILE writes
+// every step as a CSV row (fem/solver/protocol.hpp, PseudoTransientStep).
 // --pairs sets the contact pair selection ([contact] pairs, docs/scenario.md);
 // --held-factor N the GMRES iterations a step may spend with the held factorization
 // ([solver] held_factor_iterations).
@@ -55,6 +61,50 @@ using valveplan::app::print_time_shares;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// --scenario: a file that cannot be read or is not a valid scenario ends the benchmark
+// with its reason (exit 2), as `valveplan simulate` would refuse it.
+Scenario read_scenario_or_exit(const std::string& file) {
+  try {
+    return read_scenario(file);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "valveplan-bench-closure: %s\n", error.what());
+    std::exit(2);
+  }
+}
+
+// How the pseudo-transient steps went: what cut them and at what damping.
+void print_step_summary(const std::vector<PseudoTransientStep>& steps) {
+  int accepted = 0, limited = 0, trusted = 0, damped = 0, admitted = 0, factorized = 0;
+  for (const PseudoTransientStep& s : steps) {
+    accepted += s.accepted;
+    limited += s.solved && s.step_limit < 1.0;
+    trusted += s.solved && s.trust_scale < 1.0;
+    damped += s.damping_factor > 3.0;
+    admitted += s.accepted && s.admitted;
+    factorized += s.factorized;
+  }
+  std::printf(
+      "  pseudo-transient steps: %zu (%d accepted, %zu rejected) | cut by the step limits %d, "
+      "by the trust radius %d | damping factor > 3 on %d | accepted admitting pairs %d | "
+      "factorized %d\n",
+      steps.size(), accepted, steps.size() - static_cast<std::size_t>(accepted), limited, trusted,
+      damped, admitted, factorized);
+}
+
+// --trace-steps: one CSV row per pseudo-transient step.
+bool write_step_trace(const std::vector<PseudoTransientStep>& steps, const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) return false;
+  std::fprintf(file,
+               "time,step,residual,trial_residual,damping_factor,largest_move_mm,trust_scale,"
+               "step_limit,admitted,factorized,gmres_iterations,solved,accepted\n");
+  for (const PseudoTransientStep& s : steps)
+    std::fprintf(file, "%.6g,%d,%.6e,%.6e,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%d,%d\n", s.time, s.step,
+                 s.residual, s.trial_residual, s.damping_factor, s.largest_move, s.trust_scale,
+                 s.step_limit, s.admitted, s.factorized, s.gmres_iterations, s.solved, s.accepted);
+  return std::fclose(file) == 0;
 }
 
 // One closure's outcome, for --samples.
@@ -217,7 +267,8 @@ int main(int argc, char** argv) {
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
   int rounds = -1, log_every = 50, samples = 1, held_factor = -1;
   bool log = false;
-  std::string out, settings, save_state, load_state, pairs;
+  std::string out, settings, save_state, load_state, pairs, scenario_file, trace_file;
+  bool valve_or_mesh_given = false;
   bool roa_variants = false;
   bool fold_map = false;
   const std::string usage =
@@ -225,18 +276,22 @@ int main(int argc, char** argv) {
       "  [--increment DT] [--rounds N] [--log on|off] [--log-every N] [--out DIR]\n"
       "  [--samples N] [--set \"generator_key = value\"]... [--save-state FILE]\n"
       "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
-      "  [--pairs points|elements] [--held-factor N]   (see the file comment)\n";
+      "  [--pairs points|elements] [--held-factor N] [--scenario FILE]\n"
+      "  [--trace-steps FILE]   (see the file comment)\n";
   if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
           argc, argv,
           {"--valve", "--mesh-size", "--damping", "--increment", "--rounds", "--log", "--log-every",
            "--out", "--samples", "--set", "--save-state", "--load-state", "--roa-variants",
-           "--fold-map", "--pairs", "--held-factor"},
+           "--fold-map", "--pairs", "--held-factor", "--scenario", "--trace-steps"},
           "valveplan-bench-closure", usage))
     return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;
     if (key == "--mesh-size") mesh_size = std::stod(value);
+    if (key == "--valve" || key == "--mesh-size" || key == "--set") valve_or_mesh_given = true;
+    if (key == "--scenario") scenario_file = value;
+    if (key == "--trace-steps") trace_file = value;
     if (key == "--damping") damping = std::stod(value);
     if (key == "--increment") increment = std::stod(value);
     if (key == "--rounds") rounds = std::stoi(value);
@@ -252,11 +307,29 @@ int main(int argc, char** argv) {
     if (key == "--pairs") pairs = value;
     if (key == "--held-factor") held_factor = std::stoi(value);
   }
+  if (!scenario_file.empty() && valve_or_mesh_given) {
+    std::fprintf(stderr,
+                 "valveplan-bench-closure: --scenario replaces --valve, --mesh-size "
+                 "and --set\n%s",
+                 usage.c_str());
+    return 2;
+  }
   // The scenario a user would write, read by the same reader.
   Scenario scenario =
-      parse_scenario("valve = \"" + valve_name + "\"\n[generator]\nmesh_size = " +
-                         std::to_string(mesh_size) + "\n" + settings,
-                     "bench_closure.toml");
+      scenario_file.empty()
+          ? parse_scenario("valve = \"" + valve_name + "\"\n[generator]\nmesh_size = " +
+                               std::to_string(mesh_size) + "\n" + settings,
+                           "bench_closure.toml")
+          : read_scenario_or_exit(scenario_file);
+  if (!scenario_file.empty()) {
+    if (!scenario.valve) {
+      std::fprintf(stderr, "valveplan-bench-closure: %s is not a valve scenario (no `valve`)\n",
+                   scenario_file.c_str());
+      return 2;
+    }
+    valve_name = scenario_file;
+    mesh_size = scenario.valve->generator.mesh_size;
+  }
   if (damping >= 0.0) scenario.solver.mass_damping = damping;
   if (!pairs.empty()) scenario.contact.pairs = pairs;
   if (held_factor >= 0) scenario.solver.held_factor_iterations = held_factor;
@@ -290,6 +363,9 @@ int main(int argc, char** argv) {
       std::printf("\n");
       std::fflush(stdout);
     };
+  // Every pseudo-transient step, for the summary and --trace-steps.
+  std::vector<PseudoTransientStep> steps;
+  hooks.on_step = [&](const PseudoTransientStep& step) { steps.push_back(step); };
   // The solver options the scenario cannot set (benchmark experiments).
   if (rounds > 0) scenario.solver.max_damped_steps = rounds;
   if (!load_state.empty()) {
@@ -316,6 +392,11 @@ int main(int argc, char** argv) {
               first.cutbacks, result.newton_iterations);
   print_time_shares(timings, result.wall_seconds, "  ");
   print_linear_algebra(timings, "  ");
+  print_step_summary(steps);
+  if (!trace_file.empty() && !write_step_trace(steps, trace_file)) {
+    std::fprintf(stderr, "valveplan-bench-closure: cannot write %s\n", trace_file.c_str());
+    return 3;
+  }
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     std::printf(

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fem/solver/model_problem.hpp"
 #include "fem/terms/inertia_term.hpp"
@@ -145,14 +146,23 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       factor_report.ok = solve.ok;
       factor_report.shift = solve.shift;
     }
+    PseudoTransientStep record;
+    record.time = t;
+    record.step = step;
+    record.residual = norm;
+    record.damping_factor = factor;
+    record.trial_residual = std::numeric_limits<double>::infinity();
     if (!solve.ok) {
+      record.factorized = true;
       factor_report =
           linear_solver->factorize(tangent, damped.is_symmetric(), options.newton.allow_shift);
       solve = factor_report;
       if (factor_report.ok) solve = linear_solver->solve(-residual, &direction, forcing);
     }
+    record.gmres_iterations = solve.gmres_iterations;
     bool accepted = false;
     if (factor_report.ok && solve.ok && direction.allFinite()) {
+      record.solved = true;
       if (factor_report.shift > 0.0) ++report.shifted_iterations;
       const double trust = options.step_trust_radius;
       const double largest = trust > 0.0 ? direction.lpNorm<Eigen::Infinity>() : 0.0;
@@ -168,6 +178,12 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       const double trial_norm = trial_residual.norm();
       const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
       const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
+      if (options.on_step)
+        record.largest_move = trust > 0.0 ? largest : direction.lpNorm<Eigen::Infinity>();
+      record.trust_scale = kappa;
+      record.step_limit = alpha;
+      record.admitted = new_pairs;
+      if (admissible) record.trial_residual = trial_norm;
       if (admissible && trial_norm <= growth_bound * norm) {
         const double ratio = trial_norm / norm;
         double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
@@ -187,6 +203,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
         model.revert_iterate();
       }
     }
+    record.accepted = accepted;
+    if (options.on_step) options.on_step(record);
     if (accepted) {
       set_damping(factor);
       continue;

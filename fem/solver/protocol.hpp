@@ -37,6 +37,24 @@ struct StepDefinition {
 
 struct IncrementRecord;
 
+/// One pseudo-transient step, accepted or rejected (SteppingOptions::on_step): what shaped
+/// it, for diagnostics (`valveplan-bench-closure --trace-steps`).
+struct PseudoTransientStep {
+  double time = 0.0;            ///< the increment's target time
+  int step = 0;                 ///< index within the increment's solve, from 0
+  double residual = 0.0;        ///< |r| at the iterate [N]
+  double trial_residual = 0.0;  ///< |r| at the candidate (inf when inadmissible) [N]
+  double damping_factor = 0.0;  ///< the factor of the pseudo-inertia the step was solved with
+  double largest_move = 0.0;    ///< largest free-DOF move of the direction [mm]
+  double trust_scale = 1.0;     ///< kappa: the direction's scale to the trust radius, <= 1
+  double step_limit = 1.0;      ///< alpha: the step limits' (safety-scaled) fraction, <= 1
+  bool admitted = false;        ///< the terms admitted pairs at the candidate
+  bool factorized = false;      ///< the tangent was factorized (the held factor failed)
+  int gmres_iterations = 0;     ///< of the solve that gave the direction
+  bool solved = false;          ///< a direction was found (else: more damping, no candidate)
+  bool accepted = false;
+};
+
 struct SteppingOptions {
   NewtonOptions newton;
   double relative_tolerance = 1e-8;   ///< ||r|| <= this * force scale (see ModelProblem)
@@ -58,6 +76,8 @@ struct SteppingOptions {
   Timings* timings = nullptr;  ///< accumulates evaluation times when non-null
   /// Called after every increment attempt, accepted or cut back (logs, diagnostics).
   std::function<void(const IncrementRecord&)> on_attempt;
+  /// Called after every pseudo-transient step (diagnostics; empty = off).
+  std::function<void(const PseudoTransientStep&)> on_step;
 };
 
 struct IncrementRecord {

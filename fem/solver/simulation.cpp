@@ -182,6 +182,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
   Model& model = *build.model;
   build.stepping.timings = hooks.timings;
   build.stepping.on_attempt = hooks.on_attempt;
+  build.stepping.on_step = hooks.on_step;
   SolverWorkspace workspace;
   workspace.linear_solver.set_timings(hooks.timings);
   const std::optional<ClinicalMetricsOptions> metrics =

@@ -65,6 +65,8 @@ using AttemptCallback = std::function<void(const IncrementRecord&)>;
 struct SimulationHooks {
   ProgressCallback progress;
   AttemptCallback on_attempt;
+  /// Called after every pseudo-transient step (see SteppingOptions::on_step).
+  std::function<void(const PseudoTransientStep&)> on_step;
   Timings* timings = nullptr;
 };
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <vector>
 
 #include "fem/core/shape_meshes.hpp"
 #include "fem/solver/model_builder.hpp"
@@ -190,8 +193,9 @@ struct TrustRun {
 
 // The one-increment damped inflation of the disc with trust radius `radius`, and `extra`
 // among its terms when given.
-TrustRun inflate_in_one_increment(double radius,
-                                  const std::shared_ptr<EnergyTerm>& extra = nullptr) {
+TrustRun inflate_in_one_increment(
+    double radius, const std::shared_ptr<EnergyTerm>& extra = nullptr,
+    const std::function<void(const PseudoTransientStep&)>& on_step = {}) {
   const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
   Scenario scenario = test::inflation_scenario();
   scenario.steps.front().initial_increment = 1.0;
@@ -203,6 +207,7 @@ TrustRun inflate_in_one_increment(double radius,
   TrustRun run;
   build.model->add_term(std::make_shared<StepSpy>(&run.largest_move), 1.0, -1, "spy");
   if (extra) build.model->add_term(extra, 1.0, -1, "extra");
+  build.stepping.on_step = on_step;
   SolverWorkspace workspace;
   double time = 0.0;
   run.y = build.model->free_part(build.model->reference());
@@ -279,6 +284,49 @@ TEST(Protocol, AnAdmittingStepIsKeptUnlessItsResidualExplodes) {
   EXPECT_FALSE(huge->active());
   EXPECT_TRUE(huge->reverted());
   EXPECT_LT((refused.y - plain.y).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+// The step trace (SteppingOptions::on_step, `valveplan-bench-closure --trace-steps`) reports
+// every pseudo-transient step as it was taken: one record per Newton iteration, each
+// accepted step's trial residual the next step's residual, a rejected step's the same
+// iterate again, the trust radius's scale bounding the move, the admission seen; and
+// watching leaves the path bit for bit as it was.
+TEST(Protocol, TheStepTraceReportsEveryPseudoTransientStepAsTaken) {
+  const double radius = 0.5;  // mm
+  const TrustRun unwatched = inflate_in_one_increment(radius, std::make_shared<OneAdmission>(0.1));
+  std::vector<PseudoTransientStep> steps;
+  const TrustRun watched =
+      inflate_in_one_increment(radius, std::make_shared<OneAdmission>(0.1),
+                               [&](const PseudoTransientStep& step) { steps.push_back(step); });
+  ASSERT_TRUE(unwatched.converged && watched.converged);
+  EXPECT_EQ(watched.iterations, unwatched.iterations);
+  EXPECT_EQ((watched.y - unwatched.y).lpNorm<Eigen::Infinity>(), 0.0);
+  ASSERT_EQ(static_cast<int>(steps.size()), watched.iterations);
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_TRUE(steps.front().admitted);
+  EXPECT_TRUE(steps.front().factorized);  // nothing held yet
+  EXPECT_TRUE(steps.back().accepted);
+  bool trust_cut = false;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PseudoTransientStep& s = steps[k];
+    SCOPED_TRACE(k);
+    EXPECT_EQ(s.step, static_cast<int>(k));
+    EXPECT_EQ(s.time, 1.0);
+    ASSERT_TRUE(s.solved);
+    EXPECT_GT(s.damping_factor, 0.0);
+    EXPECT_LE(s.trust_scale, 1.0);
+    EXPECT_LE(s.step_limit, 1.0);
+    EXPECT_LE(s.largest_move * s.trust_scale, radius * (1.0 + 1e-12));
+    trust_cut = trust_cut || s.trust_scale < 1.0;
+    if (k > 0) {
+      EXPECT_FALSE(s.admitted);  // OneAdmission admits once
+    }
+    if (k + 1 == steps.size()) continue;
+    const PseudoTransientStep& next = steps[k + 1];
+    EXPECT_EQ(next.residual, s.accepted ? s.trial_residual : s.residual);
+    EXPECT_NE(next.damping_factor, s.damping_factor);  // the damping follows every step
+  }
+  EXPECT_TRUE(trust_cut);  // the radius acts on this inflation (see the test above)
 }
 
 }  // namespace
