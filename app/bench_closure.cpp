@@ -74,9 +74,42 @@ Scenario read_scenario_or_exit(const std::string& file) {
   }
 }
 
-// How the pseudo-transient steps went: what cut them and at what damping.
-void print_step_summary(const std::vector<PseudoTransientStep>& steps) {
+// Where a step's largest move is: the node's metrics region (the first, in name order, of
+// the regions whose shells hold it: the segment or commissure) and its grid row (0 at the
+// annulus, M at the free edge; -1 for an imported valve not laid out as the grid).
+struct NodePlaces {
+  std::vector<std::string> region;
+  std::vector<int> row;
+  int rows = 0;  ///< M
+};
+
+NodePlaces node_places(const ValveModel& valve, const ClinicalMetricsOptions& options) {
+  const Mesh& mesh = valve.mesh;
+  NodePlaces places;
+  places.region.assign(mesh.node_count(), "");
+  places.row.assign(mesh.node_count(), -1);
+  for (const auto& [name, shells] : options.regions)
+    for (const int shell : shells)
+      for (const int node : mesh.shells[shell].nodes)
+        if (places.region[node].empty()) places.region[node] = name;
+  places.rows = valve.radial_divisions;
+  if (valve.circumferential_divisions > 0)
+    for (int i = 0; i < valve.circumferential_divisions; ++i)
+      for (int j = 0; j <= valve.radial_divisions; ++j) places.row[valve.leaflet_node(i, j)] = j;
+  return places;
+}
+
+int node_of(const PseudoTransientStep& step, const NodePlaces& places) {
+  const int node = step.largest_move_dof / 3;
+  return step.largest_move_dof >= 0 && node < static_cast<int>(places.row.size()) ? node : -1;
+}
+
+// How the pseudo-transient steps went: what cut them and at what damping, and where the
+// largest moves of the directions the trust radius cut are.
+void print_step_summary(const std::vector<PseudoTransientStep>& steps, const NodePlaces& places) {
   int accepted = 0, limited = 0, trusted = 0, damped = 0, admitted = 0, factorized = 0;
+  int free_edge = 0, near_edge = 0;
+  std::map<std::string, int> trusted_by_region;
   for (const PseudoTransientStep& s : steps) {
     accepted += s.accepted;
     limited += s.solved && s.step_limit < 1.0;
@@ -84,6 +117,13 @@ void print_step_summary(const std::vector<PseudoTransientStep>& steps) {
     damped += s.damping_factor > 3.0;
     admitted += s.accepted && s.admitted;
     factorized += s.factorized;
+    const int node = node_of(s, places);
+    if (!s.solved || s.trust_scale >= 1.0 || node < 0) continue;
+    ++trusted_by_region[places.region[node].empty() ? "other" : places.region[node]];
+    if (places.row[node] >= 0) {
+      free_edge += places.row[node] == places.rows;
+      near_edge += places.row[node] >= places.rows - 2;
+    }
   }
   std::printf(
       "  pseudo-transient steps: %zu (%d accepted, %zu rejected) | cut by the step limits %d, "
@@ -91,19 +131,32 @@ void print_step_summary(const std::vector<PseudoTransientStep>& steps) {
       "factorized %d\n",
       steps.size(), accepted, steps.size() - static_cast<std::size_t>(accepted), limited, trusted,
       damped, admitted, factorized);
+  std::printf(
+      "    trust-radius cuts, the largest move's node: on the free edge %d, within 2 rows "
+      "of it %d | by region:",
+      free_edge, near_edge);
+  for (const auto& [region, count] : trusted_by_region)
+    std::printf(" %s %d", region.c_str(), count);
+  std::printf("\n");
 }
 
-// --trace-steps: one CSV row per pseudo-transient step.
-bool write_step_trace(const std::vector<PseudoTransientStep>& steps, const std::string& path) {
+// --trace-steps: one CSV row per pseudo-transient step, with where its largest move is.
+bool write_step_trace(const std::vector<PseudoTransientStep>& steps, const NodePlaces& places,
+                      const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "w");
   if (file == nullptr) return false;
   std::fprintf(file,
-               "time,step,residual,trial_residual,damping_factor,largest_move_mm,trust_scale,"
-               "step_limit,admitted,factorized,gmres_iterations,solved,accepted\n");
-  for (const PseudoTransientStep& s : steps)
-    std::fprintf(file, "%.6g,%d,%.6e,%.6e,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%d,%d\n", s.time, s.step,
-                 s.residual, s.trial_residual, s.damping_factor, s.largest_move, s.trust_scale,
-                 s.step_limit, s.admitted, s.factorized, s.gmres_iterations, s.solved, s.accepted);
+               "time,step,residual,trial_residual,damping_factor,largest_move_mm,"
+               "largest_move_node,region,row,trust_scale,step_limit,admitted,factorized,"
+               "gmres_iterations,solved,accepted\n");
+  for (const PseudoTransientStep& s : steps) {
+    const int node = node_of(s, places);
+    std::fprintf(file, "%.6g,%d,%.6e,%.6e,%.6g,%.6g,%d,%s,%d,%.6g,%.6g,%d,%d,%d,%d,%d\n", s.time,
+                 s.step, s.residual, s.trial_residual, s.damping_factor, s.largest_move, node,
+                 node >= 0 ? places.region[node].c_str() : "", node >= 0 ? places.row[node] : -1,
+                 s.trust_scale, s.step_limit, s.admitted, s.factorized, s.gmres_iterations,
+                 s.solved, s.accepted);
+  }
   return std::fclose(file) == 0;
 }
 
@@ -392,8 +445,9 @@ int main(int argc, char** argv) {
               first.cutbacks, result.newton_iterations);
   print_time_shares(timings, result.wall_seconds, "  ");
   print_linear_algebra(timings, "  ");
-  print_step_summary(steps);
-  if (!trace_file.empty() && !write_step_trace(steps, trace_file)) {
+  const NodePlaces places = node_places(valve, metrics_options(scenario, valve.mesh));
+  print_step_summary(steps, places);
+  if (!trace_file.empty() && !write_step_trace(steps, places, trace_file)) {
     std::fprintf(stderr, "valveplan-bench-closure: cannot write %s\n", trace_file.c_str());
     return 3;
   }

@@ -178,8 +178,12 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       const double trial_norm = trial_residual.norm();
       const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
       const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
-      if (options.on_step)
-        record.largest_move = trust > 0.0 ? largest : direction.lpNorm<Eigen::Infinity>();
+      if (options.on_step) {
+        Eigen::Index index = 0;
+        const double scaled = direction.cwiseAbs().maxCoeff(&index);
+        record.largest_move = trust > 0.0 ? largest : scaled;  // of the unscaled direction
+        record.largest_move_dof = free_dofs[index];
+      }
       record.trust_scale = kappa;
       record.step_limit = alpha;
       record.admitted = new_pairs;

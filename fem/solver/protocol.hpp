@@ -46,6 +46,7 @@ struct PseudoTransientStep {
   double trial_residual = 0.0;  ///< |r| at the candidate (inf when inadmissible) [N]
   double damping_factor = 0.0;  ///< the factor of the pseudo-inertia the step was solved with
   double largest_move = 0.0;    ///< largest free-DOF move of the direction [mm]
+  int largest_move_dof = -1;    ///< that DOF's full index (-1 when no direction)
   double trust_scale = 1.0;     ///< kappa: the direction's scale to the trust radius, <= 1
   double step_limit = 1.0;      ///< alpha: the step limits' (safety-scaled) fraction, <= 1
   bool admitted = false;        ///< the terms admitted pairs at the candidate

@@ -189,6 +189,7 @@ struct TrustRun {
   int iterations = 0;
   double largest_move = 0.0;  ///< over every proposed pseudo-transient step [mm]
   VectorXd y;
+  std::vector<int> free_index;  ///< of the model's full DOFs (Model::free_index)
 };
 
 // The one-increment damped inflation of the disc with trust radius `radius`, and `extra`
@@ -215,6 +216,7 @@ TrustRun inflate_in_one_increment(
       run_step(*build.model, build.steps.front(), build.stepping, &workspace, &time, &run.y);
   run.converged = outcome.converged;
   run.iterations = outcome.newton_iterations;
+  run.free_index = build.model->free_index();
   return run;
 }
 
@@ -317,6 +319,9 @@ TEST(Protocol, TheStepTraceReportsEveryPseudoTransientStepAsTaken) {
     EXPECT_LE(s.trust_scale, 1.0);
     EXPECT_LE(s.step_limit, 1.0);
     EXPECT_LE(s.largest_move * s.trust_scale, radius * (1.0 + 1e-12));
+    ASSERT_GE(s.largest_move_dof, 0);
+    ASSERT_LT(s.largest_move_dof, static_cast<int>(watched.free_index.size()));
+    EXPECT_GE(watched.free_index[s.largest_move_dof], 0);  // a free DOF
     trust_cut = trust_cut || s.trust_scale < 1.0;
     if (k > 0) {
       EXPECT_FALSE(s.admitted);  // OneAdmission admits once
