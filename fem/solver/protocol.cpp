@@ -178,7 +178,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       const double trial_norm = trial_residual.norm();
       const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
       const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
-      if (options.on_step) {
+      if (options.on_step && direction.size() > 0) {
         Eigen::Index index = 0;
         const double scaled = direction.cwiseAbs().maxCoeff(&index);
         record.largest_move = trust > 0.0 ? largest : scaled;  // of the unscaled direction
