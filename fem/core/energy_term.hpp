@@ -67,6 +67,10 @@ class EnergyTerm {
   virtual bool update_iterate(const VectorXd& /*x*/) { return false; }
   virtual void revert_iterate() {}
   virtual void restart_increment() {}
+  /// True when update_iterate can change the energy this term gives at a state (contact
+  /// pairs admitted at an iterate): the energy step control then re-evaluates it at the
+  /// iterate to compare the two states under the same filter (protocol.cpp).
+  virtual bool has_iterate_filter() const { return false; }
   /// False for follower loads: then value() is only a merit surrogate (see class comment).
   virtual bool is_conservative() const { return true; }
 

@@ -112,6 +112,9 @@ struct SolverSpec {
   /// Trust radius of a pseudo-transient step [mm] (SteppingOptions::step_trust_radius);
   /// unset: 0 (none), or for valves valve_trust_radius_edges x the median shell edge.
   std::optional<double> step_trust_radius;
+  /// How pseudo-transient steps are judged (SteppingOptions::step_control): "residual"
+  /// (the residual's norm) or "energy" (the energy against its quadratic model).
+  std::string step_control = "residual";
 };
 
 /// Springs tying each node of a set to its reference position (zero rest length), e.g. a

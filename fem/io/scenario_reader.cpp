@@ -236,6 +236,9 @@ SolverSpec read_solver(const TomlTableReader& table, SolverSpec solver) {
   }
   if (table.has("step_trust_radius"))
     solver.step_trust_radius = table.real_in("step_trust_radius", 0.0, non_negative, ">= 0 [mm]");
+  solver.step_control = table.string("step_control").value_or(solver.step_control);
+  if (solver.step_control != "residual" && solver.step_control != "energy")
+    table.fail("step_control", "\"" + solver.step_control + "\" is not \"residual\" or \"energy\"");
   return solver;
 }
 
@@ -537,7 +540,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     scenario.solver = read_solver(
         TomlTableReader(*table, "solver", file_name,
                         {"residual_tolerance", "max_iterations", "mass_damping", "max_damped_steps",
-                         "held_factor_iterations", "step_trust_radius"}),
+                         "held_factor_iterations", "step_trust_radius", "step_control"}),
         scenario.solver);
 
   if (const toml::table* table = root.table("metrics"))

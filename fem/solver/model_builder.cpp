@@ -158,6 +158,8 @@ ModelBuild build_model(const Scenario& scenario, const Mesh& mesh) {
   stepping.max_damped_steps = scenario.solver.max_damped_steps;
   stepping.held_factor_iterations = scenario.solver.held_factor_iterations;
   stepping.step_trust_radius = scenario.solver.step_trust_radius.value_or(0.0);
+  stepping.step_control =
+      scenario.solver.step_control == "energy" ? StepControl::energy : StepControl::residual;
   if (scenario.solver.mass_damping > 0.0) {
     // Pseudo-inertia as a foundation stiffness per unit area: m_i / dt^2 = c A_i, with the
     // lumped nodal areas A_i = ∫ N_i dA (the lumped masses of unit thickness and density).

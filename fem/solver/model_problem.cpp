@@ -29,6 +29,11 @@ ModelProblem::ModelProblem(const Model& model, double time, std::vector<const En
 }
 
 double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatrix* tangent) const {
+  return evaluate(y, residual, tangent, nullptr);
+}
+
+double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatrix* tangent,
+                              EnergyParts* parts) const {
   using Clock = std::chrono::steady_clock;
   const VectorXd x = model_.full_state(y, time_);
   const int n = model_.dof_count();
@@ -43,7 +48,13 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
     const double weight = model_.term_weight(entry, time_);
     if (weight != 0.0) terms.push_back({entry.term.get(), weight});
   }
+  const size_t model_terms = terms.size();  // the extra terms follow
   for (const EnergyTerm* term : extra_) terms.push_back({term, 1.0});
+  VectorXd nonconservative_gradient;
+  if (parts) {
+    *parts = EnergyParts{};
+    if (residual) nonconservative_gradient = VectorXd::Zero(n);
+  }
 
   TangentAssembler local_assembler;
   TangentAssembler& assembler = assembler_ ? *assembler_ : local_assembler;
@@ -76,6 +87,14 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
     if (!std::isfinite(v)) return std::numeric_limits<double>::infinity();
     value += weight * v;
     if (residual) full_gradient += weight * term_gradient;
+    if (parts && k < model_terms) {
+      if (term.is_conservative()) {
+        parts->conservative += weight * v;
+        if (term.has_iterate_filter()) parts->filtered += weight * v;
+      } else if (residual) {
+        nonconservative_gradient += weight * term_gradient;
+      }
+    }
     if (buffer && weight != 1.0)
       for (size_t t = begin; t < buffer->size(); ++t) {
         const Triplet& triplet = (*buffer)[t];
@@ -86,6 +105,10 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
   if (residual) {
     residual->resize(size());
     gather_free(model_, full_gradient, residual);
+    if (parts) {
+      parts->nonconservative.resize(size());
+      gather_free(model_, nonconservative_gradient, &parts->nonconservative);
+    }
   }
   if (buffer) {
     const auto start = Clock::now();
@@ -98,6 +121,17 @@ double ModelProblem::evaluate(const VectorXd& y, VectorXd* residual, SparseMatri
           std::chrono::duration<double>(Clock::now() - start).count();
   }
   if (timings_) ++timings_->evaluations;
+  return value;
+}
+
+double ModelProblem::filtered_energy(const VectorXd& y) const {
+  const VectorXd x = model_.full_state(y, time_);
+  double value = 0.0;
+  for (const auto& entry : model_.terms()) {
+    if (!entry.active || !entry.term->has_iterate_filter()) continue;
+    const double weight = model_.term_weight(entry, time_);
+    if (weight != 0.0) value += weight * entry.term->evaluate(x, nullptr, nullptr);
+  }
   return value;
 }
 

@@ -23,6 +23,23 @@ class ModelProblem : public Problem {
 
   int size() const override { return model_.free_count(); }
   double evaluate(const VectorXd& y, VectorXd* residual, SparseMatrix* tangent) const override;
+
+  /// What the energy step control needs of an evaluation besides the residual and tangent.
+  struct EnergyParts {
+    /// Energy of the model's conservative terms (the extra terms left out) [N mm].
+    double conservative = 0.0;
+    /// The part of `conservative` from terms with an iterate filter [N mm].
+    double filtered = 0.0;
+    /// The non-conservative model terms' residual contribution on the free DOFs (minus
+    /// their forces) [N]; filled when a residual is asked for.
+    VectorXd nonconservative;
+  };
+  /// evaluate(), and the parts into *parts when non-null.
+  double evaluate(const VectorXd& y, VectorXd* residual, SparseMatrix* tangent,
+                  EnergyParts* parts) const;
+  /// Energy of the active model terms with an iterate filter at y, under their current
+  /// filters [N mm].
+  double filtered_energy(const VectorXd& y) const;
   double max_step(const VectorXd& y0, const VectorXd& y1) const override;
   bool is_symmetric() const override { return symmetric_; }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "fem/solver/model_problem.hpp"
 #include "fem/terms/inertia_term.hpp"
@@ -50,6 +52,49 @@ constexpr double held_factor_tightening = 1e-2;
 // for step the same (the bound never acted on them).
 constexpr double max_admitting_growth = 1e3;
 
+// The energy step control (StepControl::energy), measured on the valve closures
+// (`valveplan-bench-closure`, 2026-12-24; README, "Closure benchmark"). A step's quadratic
+// model, m(s) = g.s + s.K s / 2 with K the undamped tangent, predicted the energy's change
+// within 1 % on most steps of the prolapse closure, where the residual's norm rose and fell
+// in a 2-cycle: the norm, dominated by the stiff membrane, is a poor judge of progress along
+// the soft free edges. So the control judges a step by rho = (energy change) / m(s), as a
+// trust region does (Conn, Gould & Toint 2000, "Trust-Region Methods", SIAM, ch. 6):
+//  - the change: the conservative terms' energies exactly, at the iterate re-evaluated
+//    under the candidate's filter when pairs were admitted there (has_iterate_filter); the
+//    follower pressure, which has no energy, by its work over the step by the trapezoid
+//    rule, -(f0 + f1).s / 2;
+//  - accepted when the energy falls, or the residual's norm does (near equilibrium the
+//    energy's change is at the rounding of its sum);
+//  - the damping factor halves when rho > 3/4, stays when rho > 1/4, doubles below, and
+//    follows the residual's ratio when that falls below 1/2;
+//  - the trust radius doubles (up to max_radius_scale times the option's) when a step it
+//    cut had rho > 3/4 and was not cut by the step limits, and halves to the step taken
+//    (down to min_radius_scale) on a rejection or rho < 1/4;
+//  - a direction the model says ascends (m >= 0: the tangent is indefinite along it) is
+//    rejected before any evaluation; a rejected step along negative curvature raises the
+//    damping factor to at least ascent_damping_factor times the Rayleigh quotient
+//    -d.K d / d.M d (in units of the damping), so the next direction has positive
+//    curvature there.
+constexpr double min_radius_scale = 0.05, max_radius_scale = 16.0;
+constexpr double ascent_damping_factor = 2.0;
+
+struct DampedCurvature {
+  double undamped = 0.0;  ///< d.K d with the damping's diagonal taken out of the tangent
+  double mass = 0.0;      ///< d.M d, M the pseudo-inertia's masses
+};
+
+// d.K d and d.M d of a tangent K + s M, s = `damping` (per unit mass) on the free DOFs.
+DampedCurvature damped_curvature(const SparseMatrix& tangent, const VectorXd& d,
+                                 const std::vector<int>& free_dofs, const VectorXd& dof_masses,
+                                 double damping) {
+  DampedCurvature result;
+  const VectorXd product = tangent * d;
+  for (int i = 0; i < static_cast<int>(free_dofs.size()); ++i)
+    result.mass += dof_masses[free_dofs[i]] * d[i] * d[i];
+  result.undamped = d.dot(product) - damping * result.mass;
+  return result;
+}
+
 // Pseudo-transient continuation (Kelley & Keyes 1998, "Convergence analysis of
 // pseudo-transient continuation", SIAM J. Numer. Anal. 35): each iteration is one Newton
 // step of the mass-damped problem anchored at the current iterate,
@@ -88,6 +133,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   const double scale = damped.force_scale(trial);
   const double tolerance = std::max(options.absolute_tolerance, options.relative_tolerance * scale);
   constexpr double min_factor = 1e-12, max_factor = 4096.0, max_growth = 4.0;
+  const bool by_energy = options.step_control == StepControl::energy;
   double factor = 1.0;
   auto set_damping = [&](double f) {
     inertia.set_time_step(options.inertia_time_step / std::sqrt(f));
@@ -96,6 +142,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   NewtonReport report;
   VectorXd residual(damped.size()), trial_residual(damped.size());
   SparseMatrix tangent, trial_tangent;
+  ModelProblem::EnergyParts parts, trial_parts;
+  ModelProblem::EnergyParts* parts_out = by_energy ? &trial_parts : nullptr;
   // The inertia Hessian is diag(m) factor / dt^2 on the free DOFs: a change of the damping
   // is a change of the tangent's diagonal.
   const std::vector<int>& free_dofs = model.free_dofs();
@@ -104,14 +152,16 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     for (int i = 0; i < static_cast<int>(free_dofs.size()); ++i)
       matrix->coeffRef(i, i) += change * base * options.dof_masses[free_dofs[i]];
   };
-  double merit = damped.evaluate(trial, &residual, &tangent);
+  double merit = damped.evaluate(trial, &residual, &tangent, parts_out);
   if (!std::isfinite(merit) || !residual.allFinite()) {
     report.status = NewtonStatus::inadmissible_start;
     report.message = "the starting state is inadmissible";
     return report;
   }
+  parts = trial_parts;
   double norm = residual.norm();
   report.residual_history.push_back(norm);
+  double radius = options.step_trust_radius;  // adapted by the energy control
   const int max_steps = std::max(1, options.max_damped_steps);
   for (int step = 0;; ++step) {
     report.residual = norm;
@@ -161,23 +211,14 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     }
     record.gmres_iterations = solve.gmres_iterations;
     bool accepted = false;
+    double raise_to = 0.0;  // a rejection's damping factor at least (energy control)
     if (factor_report.ok && solve.ok && direction.allFinite()) {
       record.solved = true;
       if (factor_report.shift > 0.0) ++report.shifted_iterations;
-      const double trust = options.step_trust_radius;
+      const double trust = by_energy ? radius : options.step_trust_radius;
       const double largest = trust > 0.0 ? direction.lpNorm<Eigen::Infinity>() : 0.0;
       const double kappa = trust > 0.0 && largest > trust ? trust / largest : 1.0;
       if (kappa < 1.0) direction *= kappa;
-      const double limit = damped.max_step(trial, trial + direction);
-      const double alpha = limit < 1.0 ? options.newton.step_safety * limit : 1.0;
-      const VectorXd candidate = trial + alpha * direction;
-      // Anchored at the candidate, the damped residual is the static one there.
-      inertia.set_anchor(model.full_state(candidate, t));
-      const bool new_pairs = model.update_iterate(model.full_state(candidate, t));
-      const double trial_merit = damped.evaluate(candidate, &trial_residual, &trial_tangent);
-      const double trial_norm = trial_residual.norm();
-      const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
-      const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
       if (options.on_step && direction.size() > 0) {
         Eigen::Index index = 0;
         const double scaled = direction.cwiseAbs().maxCoeff(&index);
@@ -185,26 +226,78 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
         record.largest_move_dof = free_dofs[index];
       }
       record.trust_scale = kappa;
-      record.step_limit = alpha;
-      record.admitted = new_pairs;
-      if (admissible) record.trial_residual = trial_norm;
-      if (admissible && trial_norm <= growth_bound * norm) {
+      // The energy control's quadratic model along the direction: slope g.d and curvature
+      // d.K d of the undamped tangent.
+      double slope = 0.0, curvature = 0.0;
+      bool descends = true;
+      if (by_energy) {
+        record.trust_radius = radius;
+        const DampedCurvature along =
+            damped_curvature(tangent, direction, free_dofs, options.dof_masses, factor * base);
+        slope = residual.dot(direction);
+        curvature = along.undamped;
+        record.predicted_change = slope + 0.5 * curvature;
+        descends = record.predicted_change < 0.0;
+        if (curvature < 0.0) raise_to = ascent_damping_factor * -curvature / (base * along.mass);
+      }
+      if (descends) {
+        const double limit = damped.max_step(trial, trial + direction);
+        const double alpha = limit < 1.0 ? options.newton.step_safety * limit : 1.0;
+        const VectorXd candidate = trial + alpha * direction;
+        // Anchored at the candidate, the damped residual is the static one there.
+        inertia.set_anchor(model.full_state(candidate, t));
+        const bool new_pairs = model.update_iterate(model.full_state(candidate, t));
+        // The energy at the iterate under the candidate's filter (pairs admitted there).
+        double energy_before = parts.conservative;
+        if (by_energy && new_pairs) energy_before += damped.filtered_energy(trial) - parts.filtered;
+        const double trial_merit =
+            damped.evaluate(candidate, &trial_residual, &trial_tangent, parts_out);
+        const double trial_norm = trial_residual.norm();
+        const bool admissible = std::isfinite(trial_merit) && std::isfinite(trial_norm);
+        const double growth_bound = new_pairs ? max_admitting_growth : max_growth;
+        record.step_limit = alpha;
+        record.admitted = new_pairs;
+        if (admissible) record.trial_residual = trial_norm;
         const double ratio = trial_norm / norm;
-        double change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
-        if (kappa < 1.0) change = std::max(change, 1.0 / std::sqrt(kappa));
-        const double next = std::clamp(factor * change, min_factor, max_factor);
-        add_damping(&trial_tangent, next - factor);
-        factor = next;
-        tangent.swap(trial_tangent);
-        trial = candidate;
-        residual.swap(trial_residual);
-        norm = trial_norm;
-        report.step_lengths.push_back(kappa * alpha);  // of the whole direction
-        report.residual_history.push_back(norm);
-        accepted = true;
-      } else {
-        inertia.set_anchor(model.full_state(trial, t));
-        model.revert_iterate();
+        double change = 1.0;  // of the damping factor, on acceptance
+        if (by_energy) {
+          double rho = 0.0;
+          if (admissible) {
+            const double work =
+                0.5 * alpha * (parts.nonconservative + trial_parts.nonconservative).dot(direction);
+            record.energy_change = trial_parts.conservative - energy_before + work;
+            record.predicted_change = alpha * slope + 0.5 * alpha * alpha * curvature;
+            rho = record.energy_change / record.predicted_change;
+          }
+          accepted = admissible && (record.energy_change < 0.0 || ratio <= 1.0);
+          const double moved = alpha * direction.lpNorm<Eigen::Infinity>();
+          if (!accepted || rho < 0.25)
+            radius = std::max(min_radius_scale * options.step_trust_radius,
+                              0.5 * std::min(radius, moved));
+          else if (rho > 0.75 && kappa < 1.0 && alpha == 1.0)
+            radius = std::min(max_radius_scale * options.step_trust_radius, 2.0 * radius);
+          change = rho > 0.75 ? 0.5 : rho > 0.25 ? 1.0 : 2.0;
+          if (ratio < 0.5) change = std::min(change, std::max(ratio, 0.1));
+        } else {
+          accepted = admissible && trial_norm <= growth_bound * norm;
+          change = ratio < 1.0 ? std::min(ratio, 0.5) : ratio;
+          if (kappa < 1.0) change = std::max(change, 1.0 / std::sqrt(kappa));
+        }
+        if (accepted) {
+          const double next = std::clamp(factor * change, min_factor, max_factor);
+          add_damping(&trial_tangent, next - factor);
+          factor = next;
+          tangent.swap(trial_tangent);
+          trial = candidate;
+          residual.swap(trial_residual);
+          norm = trial_norm;
+          if (by_energy) std::swap(parts, trial_parts);
+          report.step_lengths.push_back(kappa * alpha);  // of the whole direction
+          report.residual_history.push_back(norm);
+        } else {
+          inertia.set_anchor(model.full_state(trial, t));
+          model.revert_iterate();
+        }
       }
     }
     record.accepted = accepted;
@@ -220,7 +313,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
       return report;
     }
     // The tangent at the iterate is kept; only its damping diagonal grows.
-    const double next = std::min(max_factor, 4.0 * factor);
+    const double next = std::min(max_factor, std::max(4.0 * factor, raise_to));
     add_damping(&tangent, next - factor);
     factor = next;
     set_damping(factor);

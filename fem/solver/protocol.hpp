@@ -14,6 +14,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,7 +55,20 @@ struct PseudoTransientStep {
   int gmres_iterations = 0;     ///< of the solve that gave the direction
   bool solved = false;          ///< a direction was found (else: more damping, no candidate)
   bool accepted = false;
+  /// The energy step control's (StepControl::energy; NaN under the residual one):
+  double trust_radius = std::numeric_limits<double>::quiet_NaN();  ///< the radius used [mm]
+  /// The quadratic model's change of the energy over the step taken, g.s + s.K s / 2 with
+  /// K the undamped tangent; >= 0 (an ascent direction) rejects it unevaluated [N mm].
+  double predicted_change = std::numeric_limits<double>::quiet_NaN();
+  /// The energy's change over the step: the conservative terms' exactly, the follower
+  /// pressure's work by the trapezoid rule [N mm].
+  double energy_change = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// How a pseudo-transient step is judged and the damping and trust radius follow
+/// (protocol.cpp): by the residual's norm (switched evolution relaxation), or by the
+/// energy's change against its quadratic model (a trust region).
+enum class StepControl { residual, energy };
 
 struct SteppingOptions {
   NewtonOptions newton;
@@ -66,6 +80,8 @@ struct SteppingOptions {
   /// Trust radius [mm] of a pseudo-transient step: a step that would move a free DOF
   /// farther is shortened to it, and the damping grows (see protocol.cpp); 0 = none.
   double step_trust_radius = 0.0;
+  /// Judging of the pseudo-transient steps (see StepControl); residual by default.
+  StepControl step_control = StepControl::residual;
   /// GMRES iterations a pseudo-transient step may spend on its tangent preconditioned by
   /// the factorization the linear solver holds (an earlier step's) before it factorizes
   /// its own; 0 factorizes at every step (scenarios default to 40, SolverSpec). See

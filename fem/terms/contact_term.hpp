@@ -176,6 +176,7 @@ class ContactTerm final : public EnergyTerm {
   bool update_iterate(const VectorXd& x) override;
   void revert_iterate() override;
   void restart_increment() override;
+  bool has_iterate_filter() const override { return true; }
 
   const ContactPotential& potential() const { return potential_; }
   bool self_contact() const { return self_contact_; }

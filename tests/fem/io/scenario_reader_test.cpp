@@ -84,6 +84,7 @@ max_iterations = 40
 mass_damping = 0.01
 held_factor_iterations = 60
 step_trust_radius = 0.3
+step_control = "energy"
 
 [output]
 node_sets = ["annulus", "free_edge"]
@@ -161,6 +162,7 @@ TEST(ScenarioReader, FullExampleParsesToTheExpectedStruct) {
   EXPECT_DOUBLE_EQ(s.solver.mass_damping, 0.01);
   EXPECT_EQ(s.solver.held_factor_iterations, 60);
   EXPECT_EQ(s.solver.step_trust_radius, std::optional<double>(0.3));
+  EXPECT_EQ(s.solver.step_control, "energy");
   EXPECT_EQ(s.report_node_sets, (std::vector<std::string>{"annulus", "free_edge"}));
 }
 
@@ -180,6 +182,7 @@ TEST(ScenarioReader, MinimalFileGetsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.steps[0].end_time, 1.0);
   EXPECT_EQ(s.solver.max_iterations, 30);
   EXPECT_EQ(s.solver.held_factor_iterations, 40);
+  EXPECT_EQ(s.solver.step_control, "residual");
   EXPECT_TRUE(s.report_node_sets.empty());
 }
 
@@ -367,6 +370,8 @@ INSTANTIATE_TEST_SUITE_P(
                     "must be in [1, 10000]"},
         BadScenario{"NegativeHeldFactorIterations", "[solver]\nheld_factor_iterations = -1\n",
                     "solver.held_factor_iterations", "must be in [0, 1000]"},
+        BadScenario{"UnknownStepControl", "[solver]\nstep_control = \"newton\"\n",
+                    "solver.step_control", "is not \"residual\" or \"energy\""},
         BadScenario{"WrongBooleanType", "[material]\nbending = 1\n", "material.bending",
                     "expected a boolean"},
         BadScenario{"WtolOutOfRange", "[contact]\nw_tol = 1.5\n", "contact.w_tol", "in [0, 1]"},

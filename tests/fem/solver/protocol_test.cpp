@@ -196,7 +196,8 @@ struct TrustRun {
 // among its terms when given.
 TrustRun inflate_in_one_increment(
     double radius, const std::shared_ptr<EnergyTerm>& extra = nullptr,
-    const std::function<void(const PseudoTransientStep&)>& on_step = {}) {
+    const std::function<void(const PseudoTransientStep&)>& on_step = {},
+    const std::string& step_control = "residual") {
   const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
   Scenario scenario = test::inflation_scenario();
   scenario.steps.front().initial_increment = 1.0;
@@ -204,6 +205,7 @@ TrustRun inflate_in_one_increment(
   scenario.steps.front().min_increment = 1.0;  // no cut-back
   scenario.solver.mass_damping = 1e-3;
   scenario.solver.step_trust_radius = radius;
+  scenario.solver.step_control = step_control;
   ModelBuild build = build_model(scenario, mesh);
   TrustRun run;
   build.model->add_term(std::make_shared<StepSpy>(&run.largest_move), 1.0, -1, "spy");
@@ -332,6 +334,83 @@ TEST(Protocol, TheStepTraceReportsEveryPseudoTransientStepAsTaken) {
     EXPECT_NE(next.damping_factor, s.damping_factor);  // the damping follows every step
   }
   EXPECT_TRUE(trust_cut);  // the radius acts on this inflation (see the test above)
+}
+
+// The energy step control (StepControl::energy) reaches the equilibrium the residual
+// control reaches, and its records are what it judged: every evaluated step descends in the
+// quadratic model, every accepted one lowers the energy or the residual, and near the
+// equilibrium the energy's change (the membrane's exactly, the follower pressure's by the
+// trapezoid rule of its work) is the model's to within 1 %: with the pressure's work of the
+// wrong sign or left out, rho is far from 1 there (the pressure does most of the work).
+TEST(Protocol, TheEnergyStepControlReachesTheSameEquilibriumAndJudgesByTheEnergy) {
+  const double radius = 0.5;  // mm
+  const TrustRun by_residual = inflate_in_one_increment(radius);
+  std::vector<PseudoTransientStep> steps;
+  const TrustRun by_energy = inflate_in_one_increment(
+      radius, nullptr, [&](const PseudoTransientStep& step) { steps.push_back(step); }, "energy");
+  ASSERT_TRUE(by_residual.converged && by_energy.converged);
+  EXPECT_LT((by_energy.y - by_residual.y).lpNorm<Eigen::Infinity>(), 1e-6);
+  ASSERT_EQ(static_cast<int>(steps.size()), by_energy.iterations);
+  int close_steps = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PseudoTransientStep& s = steps[k];
+    SCOPED_TRACE(k);
+    ASSERT_TRUE(s.solved);
+    EXPECT_GT(s.trust_radius, 0.0);
+    ASSERT_TRUE(std::isfinite(s.predicted_change));
+    if (!std::isfinite(s.energy_change)) {  // not evaluated: an ascent direction
+      EXPECT_FALSE(s.accepted);
+      EXPECT_GE(s.predicted_change, 0.0);
+      continue;
+    }
+    EXPECT_LT(s.predicted_change, 0.0);
+    if (s.accepted) {
+      EXPECT_TRUE(s.energy_change < 0.0 || s.trial_residual <= s.residual);
+    }
+    if (s.accepted && s.residual < 1e-3 * steps.front().residual &&
+        std::abs(s.predicted_change) > 1e-12) {
+      ++close_steps;
+      EXPECT_NEAR(s.energy_change / s.predicted_change, 1.0, 1e-2);
+    }
+  }
+  EXPECT_GE(close_steps, 1);
+}
+
+// A term whose filter, when it admits, adds a constant 1e3 N mm to the energy and no force:
+// the iterate and the candidate are then compared under the same filter
+// (EnergyTerm::has_iterate_filter), so the first step's energy change is the one without the
+// term, not 1e3 higher, and the equilibrium is the same.
+class ConstantAdmission final : public EnergyTerm {
+ public:
+  std::string_view name() const override { return "constant_admission"; }
+  double evaluate(const VectorXd&, VectorXd*, Triplets*) const override {
+    return active_ ? 1e3 : 0.0;
+  }
+  bool update_iterate(const VectorXd&) override {
+    if (active_) return false;
+    return active_ = true;
+  }
+  void revert_iterate() override { active_ = false; }
+  bool has_iterate_filter() const override { return true; }
+
+ private:
+  bool active_ = false;
+};
+
+TEST(Protocol, TheEnergyStepControlComparesStatesUnderTheSameFilter) {
+  const double radius = 0.5;  // mm
+  std::vector<PseudoTransientStep> plain_steps, steps;
+  const TrustRun plain = inflate_in_one_increment(
+      radius, nullptr, [&](const PseudoTransientStep& s) { plain_steps.push_back(s); }, "energy");
+  const TrustRun admitting = inflate_in_one_increment(
+      radius, std::make_shared<ConstantAdmission>(),
+      [&](const PseudoTransientStep& s) { steps.push_back(s); }, "energy");
+  ASSERT_TRUE(plain.converged && admitting.converged);
+  ASSERT_FALSE(plain_steps.empty() || steps.empty());
+  EXPECT_TRUE(steps.front().admitted);
+  ASSERT_TRUE(std::isfinite(plain_steps.front().energy_change));
+  EXPECT_NEAR(steps.front().energy_change, plain_steps.front().energy_change, 1e-9);
+  EXPECT_LT((admitting.y - plain.y).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
 }  // namespace
