@@ -148,14 +148,16 @@ bool write_step_trace(const std::vector<PseudoTransientStep>& steps, const NodeP
   std::fprintf(file,
                "time,step,residual,trial_residual,damping_factor,largest_move_mm,"
                "largest_move_node,region,row,trust_scale,step_limit,admitted,factorized,"
-               "gmres_iterations,solved,accepted\n");
+               "gmres_iterations,solved,accepted,trust_radius_mm,predicted_change_nmm,"
+               "energy_change_nmm\n");
   for (const PseudoTransientStep& s : steps) {
     const int node = node_of(s, places);
-    std::fprintf(file, "%.6g,%d,%.6e,%.6e,%.6g,%.6g,%d,%s,%d,%.6g,%.6g,%d,%d,%d,%d,%d\n", s.time,
-                 s.step, s.residual, s.trial_residual, s.damping_factor, s.largest_move, node,
-                 node >= 0 ? places.region[node].c_str() : "", node >= 0 ? places.row[node] : -1,
-                 s.trust_scale, s.step_limit, s.admitted, s.factorized, s.gmres_iterations,
-                 s.solved, s.accepted);
+    std::fprintf(
+        file, "%.6g,%d,%.6e,%.6e,%.6g,%.6g,%d,%s,%d,%.6g,%.6g,%d,%d,%d,%d,%d,%.6g,%.6e,%.6e\n",
+        s.time, s.step, s.residual, s.trial_residual, s.damping_factor, s.largest_move, node,
+        node >= 0 ? places.region[node].c_str() : "", node >= 0 ? places.row[node] : -1,
+        s.trust_scale, s.step_limit, s.admitted, s.factorized, s.gmres_iterations, s.solved,
+        s.accepted, s.trust_radius, s.predicted_change, s.energy_change);
   }
   return std::fclose(file) == 0;
 }
