@@ -130,7 +130,12 @@ double ModelProblem::filtered_energy(const VectorXd& y) const {
   for (const auto& entry : model_.terms()) {
     if (!entry.active || !entry.term->has_iterate_filter()) continue;
     const double weight = model_.term_weight(entry, time_);
-    if (weight != 0.0) value += weight * entry.term->evaluate(x, nullptr, nullptr);
+    if (weight == 0.0) continue;
+    const auto start = std::chrono::steady_clock::now();
+    value += weight * entry.term->evaluate(x, nullptr, nullptr);
+    if (timings_)
+      timings_->term_seconds[std::string(entry.term->name())] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return value;
 }
