@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "fem/core/shape_meshes.hpp"
@@ -411,6 +412,61 @@ TEST(Protocol, TheEnergyStepControlComparesStatesUnderTheSameFilter) {
   ASSERT_TRUE(std::isfinite(plain_steps.front().energy_change));
   EXPECT_NEAR(steps.front().energy_change, plain_steps.front().energy_change, 1e-9);
   EXPECT_LT((admitting.y - plain.y).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+// A negative spring on every out-of-plane DOF, -c/2 (z - Z)^2: on the flat disc nothing
+// else resists out of plane but the pseudo-inertia, so the tangent is indefinite there and
+// the first directions can ascend; the inflated dome's membrane tension outweighs it, so
+// the equilibrium is still unique.
+class OutOfPlaneAntiSpring final : public EnergyTerm {
+ public:
+  OutOfPlaneAntiSpring(double c, VectorXd reference) : c_(c), reference_(std::move(reference)) {}
+  std::string_view name() const override { return "out_of_plane_anti_spring"; }
+  double evaluate(const VectorXd& x, VectorXd* grad, Triplets* hess) const override {
+    double energy = 0.0;
+    for (int i = 2; i < static_cast<int>(x.size()); i += 3) {
+      const double u = x[i] - reference_[i];
+      energy -= 0.5 * c_ * u * u;
+      if (grad) (*grad)[i] -= c_ * u;
+      if (hess) hess->emplace_back(i, i, -c_);
+    }
+    return energy;
+  }
+
+ private:
+  double c_;
+  VectorXd reference_;
+};
+
+// The energy control rejects a direction that ascends in its quadratic model before
+// evaluating it, raises the damping at least 4x, and still reaches the residual control's
+// equilibrium. With c = 0.01 N/mm it meets one such direction (the residual control takes
+// 23 steps, the energy control 11); without the check that direction would be evaluated and
+// carry an energy change.
+TEST(Protocol, TheEnergyStepControlRejectsAscentDirectionsUnevaluated) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  VectorXd reference(3 * mesh.nodes.size());
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) reference.segment<3>(3 * n) = mesh.nodes[n];
+  const auto anti_spring = std::make_shared<OutOfPlaneAntiSpring>(0.01, reference);
+  const double radius = 0.5;  // mm
+  const TrustRun by_residual = inflate_in_one_increment(radius, anti_spring);
+  std::vector<PseudoTransientStep> steps;
+  const TrustRun by_energy = inflate_in_one_increment(
+      radius, anti_spring, [&](const PseudoTransientStep& s) { steps.push_back(s); }, "energy");
+  ASSERT_TRUE(by_residual.converged && by_energy.converged);
+  EXPECT_LT((by_energy.y - by_residual.y).lpNorm<Eigen::Infinity>(), 1e-6);
+  int ascents = 0;
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+    const PseudoTransientStep& s = steps[k];
+    if (!s.solved || std::isfinite(s.energy_change)) continue;
+    SCOPED_TRACE(k);
+    ++ascents;
+    EXPECT_GE(s.predicted_change, 0.0);
+    EXPECT_FALSE(s.accepted);
+    EXPECT_EQ(steps[k + 1].residual, s.residual);  // the same iterate again
+    EXPECT_GE(steps[k + 1].damping_factor, 4.0 * s.damping_factor);
+  }
+  EXPECT_GE(ascents, 1);
 }
 
 }  // namespace
