@@ -8,7 +8,7 @@
 //                           [--samples N] [--set "generator_key = value"]...
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 //                           [--pairs points|elements] [--held-factor N]
-//                           [--scenario FILE] [--trace-steps FILE]
+//                           [--scenario FILE] [--trace-steps FILE] [--coarse H]...
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -28,6 +28,11 @@
 // --pairs sets the contact pair selection ([contact] pairs, docs/scenario.md);
 // --held-factor N the GMRES iterations a step may spend with the held factorization
 // ([solver] held_factor_iterations).
+// --coarse H (repeatable, coarsest first) is mesh sequencing, a probe: the same scenario
+// is closed at mesh size H, its closed state carried to the next level's mesh
+// (fem/valve/state_transfer.hpp) and solved there from it at full load (SimulationStart at
+// the last step's end), down to the benchmarked mesh. The wall counts every level; the
+// time shares and the step summary are the last level's.
 #include <omp.h>
 
 #include <algorithm>
@@ -49,8 +54,10 @@
 #include "fem/io/vtk_writer.hpp"
 #include "fem/metrics/coaptation_gap.hpp"
 #include "fem/metrics/contact_area_map.hpp"
+#include "fem/metrics/surface_intersections.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
+#include "fem/valve/state_transfer.hpp"
 #include "fem/valve/valve_scenario.hpp"
 
 namespace {
@@ -316,6 +323,48 @@ void print_roa_variants(const ValveModel& valve, const Scenario& scenario, const
 
 }  // namespace
 
+// Mesh sequencing (--coarse): closes `written` at each of `sizes` in turn, each level from
+// the one before carried to its mesh, and returns the last level's closed state carried to
+// `valve` (scenario `completed`) as the start of its solve at full load. Prints a line per
+// level. A level that fails ends the sequence with the last closed state it reached.
+SimulationStart close_coarse_levels(const Scenario& written, const std::vector<double>& sizes,
+                                    const ValveModel& valve, const Scenario& completed) {
+  std::optional<ValveModel> previous;
+  VectorXd previous_state;
+  auto start_on = [&](const ValveModel& next, const Scenario& next_scenario) {
+    SimulationStart carried;
+    carried.positions = transfer_grid_state(*previous, previous_state, next);
+    carried.time = next_scenario.steps.back().end_time;
+    std::printf("    carried to %d nodes: %zu crossing shell pairs\n", next.mesh.node_count(),
+                shell_intersections(next.mesh, carried.positions).size());
+    return carried;
+  };
+  for (const double size : sizes) {
+    Scenario level = written;
+    level.valve->generator.mesh_size = size;
+    ValveModel level_valve = load_valve(level);
+    level = complete_valve_scenario(level, level_valve);
+    validate_scenario(level, level_valve.mesh);
+    const auto level_start = std::chrono::steady_clock::now();
+    std::optional<SimulationStart> from;
+    if (previous) from = start_on(level_valve, level);
+    const SimulationResult closed = simulate(level, level_valve.mesh, {}, from ? &*from : nullptr);
+    std::printf("  level %.2f mm (%d nodes): %s, Newton %d, %.2f s\n", size,
+                level_valve.mesh.node_count(), closed.converged ? "converged" : "FAILED",
+                closed.newton_iterations, seconds_since(level_start));
+    if (!closed.converged) break;
+    previous = std::move(level_valve);
+    previous_state = closed.positions.back();
+  }
+  if (!previous) {
+    // No level closed: start from the reference as without --coarse.
+    SimulationStart reference;
+    reference.positions = valve.mesh.reference_positions();
+    return reference;
+  }
+  return start_on(valve, completed);
+}
+
 int main(int argc, char** argv) {
   valveplan::app::apply_process_settings();
   std::string valve_name = "builtin:prolapse";
@@ -326,18 +375,19 @@ int main(int argc, char** argv) {
   bool valve_or_mesh_given = false;
   bool roa_variants = false;
   bool fold_map = false;
+  std::vector<double> coarse_sizes;
   const std::string usage =
       "usage: valveplan-bench-closure [--valve NAME] [--mesh-size MM] [--damping C]\n"
       "  [--increment DT] [--rounds N] [--log on|off] [--log-every N] [--out DIR]\n"
       "  [--samples N] [--set \"generator_key = value\"]... [--save-state FILE]\n"
       "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
       "  [--pairs points|elements] [--held-factor N] [--scenario FILE]\n"
-      "  [--trace-steps FILE]   (see the file comment)\n";
+      "  [--trace-steps FILE] [--coarse H]...   (see the file comment)\n";
   if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
           argc, argv,
           {"--valve", "--mesh-size", "--damping", "--increment", "--rounds", "--log", "--log-every",
            "--out", "--samples", "--set", "--save-state", "--load-state", "--roa-variants",
-           "--fold-map", "--pairs", "--held-factor", "--scenario", "--trace-steps"},
+           "--fold-map", "--pairs", "--held-factor", "--scenario", "--trace-steps", "--coarse"},
           "valveplan-bench-closure", usage))
     return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -361,6 +411,7 @@ int main(int argc, char** argv) {
     if (key == "--fold-map") fold_map = value == "on";
     if (key == "--pairs") pairs = value;
     if (key == "--held-factor") held_factor = std::stoi(value);
+    if (key == "--coarse") coarse_sizes.push_back(std::stod(value));
   }
   if (!scenario_file.empty() && valve_or_mesh_given) {
     std::fprintf(stderr,
@@ -390,6 +441,7 @@ int main(int argc, char** argv) {
   if (held_factor >= 0) scenario.solver.held_factor_iterations = held_factor;
   if (increment > 0.0) scenario.steps.back().initial_increment = increment;
   const auto start = std::chrono::steady_clock::now();
+  const Scenario written = scenario;  // before the valve defaults (each level fills its own)
   const ValveModel valve = load_valve(scenario);
   scenario = complete_valve_scenario(scenario, valve);
   validate_scenario(scenario, valve.mesh);
@@ -432,7 +484,12 @@ int main(int argc, char** argv) {
     if (roa_variants) print_roa_variants(valve, scenario, x);
     return 0;
   }
-  const SimulationResult result = simulate(scenario, valve.mesh, hooks);
+  const std::optional<SimulationStart> carried =
+      coarse_sizes.empty()
+          ? std::nullopt
+          : std::optional(close_coarse_levels(written, coarse_sizes, valve, scenario));
+  const SimulationResult result =
+      simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr);
   const double wall = seconds_since(start);
   const Sample first = sample_of(result, scenario.solver.mass_damping);
   const bool converged = result.converged;

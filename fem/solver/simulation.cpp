@@ -1,7 +1,9 @@
 // Running a scenario: validation against the mesh, then the protocol (see the header).
 #include "fem/solver/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -174,9 +176,9 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
   return options;
 }
 
-SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
-                          const SimulationHooks& hooks) {
-  const auto start = std::chrono::steady_clock::now();
+SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const SimulationHooks& hooks,
+                          const SimulationStart* start) {
+  const auto clock_start = std::chrono::steady_clock::now();
   SimulationResult result;
   ModelBuild build = build_model(scenario, mesh);
   Model& model = *build.model;
@@ -187,11 +189,25 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
   workspace.linear_solver.set_timings(hooks.timings);
   const std::optional<ClinicalMetricsOptions> metrics =
       scenario.metrics.enabled ? std::optional(metrics_options(scenario, mesh)) : std::nullopt;
-  double time = 0.0;
-  VectorXd y = model.free_part(model.reference());
+  double time = start ? start->time : 0.0;
+  VectorXd y = model.free_part(start ? start->positions : model.reference());
+  bool started = start == nullptr;  // a start's state notified to the terms
   const double total = build.steps.empty() ? 1.0 : std::max(build.steps.back().end_time, 1e-300);
   result.converged = true;
   for (const StepDefinition& step : build.steps) {
+    if (start && step.end_time < time - 1e-12 * std::max(1.0, std::abs(time))) {
+      for (const auto& [group, active] : step.group_activation)
+        model.set_group_active(group, active);
+      continue;
+    }
+    if (!started) {
+      // The start is the accepted state the terms' filters (contact pairs) begin from,
+      // under the activation of the first step run.
+      for (const auto& [group, active] : step.group_activation)
+        model.set_group_active(group, active);
+      model.update_state(model.full_state(y, time));
+      started = true;
+    }
     const StepOutcome outcome =
         run_step(model, step, build.stepping, &workspace, &time, &y, [&](double t) {
           if (hooks.progress) hooks.progress(std::min(1.0, t / total), step.name);
@@ -230,7 +246,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
     result.fields.push_back(std::move(fields));
   }
   result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return result;
 }
 

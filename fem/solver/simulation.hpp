@@ -74,8 +74,21 @@ struct SimulationHooks {
 /// thickness, ROA / CA / statistics settings). Assumes validate_scenario passed.
 ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mesh);
 
-/// Runs the scenario. Never throws on numerical failure: reports it in the result.
+/// A state to start the protocol from instead of the reference at time 0: `positions`
+/// (full DOF vector, constrained DOFs overwritten by their curves at `time`), taken as
+/// converged at `time`. Steps that end before `time` are not run (nor reported; their
+/// term activations are applied); the first step that ends at or after it runs from
+/// there, so a start at the last step's end time solves only the final equilibrium from
+/// `positions` (a warm start).
+struct SimulationStart {
+  VectorXd positions;
+  double time = 0.0;
+};
+
+/// Runs the scenario, from the reference at time 0 or from `start`. Never throws on
+/// numerical failure: reports it in the result.
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
-                          const SimulationHooks& hooks = {});
+                          const SimulationHooks& hooks = {},
+                          const SimulationStart* start = nullptr);
 
 }  // namespace valveplan::fem

@@ -86,6 +86,49 @@ TEST(Protocol, LoadThenUnloadReturnsToTheFlatState) {
   EXPECT_NEAR(r.positions[1][3 * center + 2], 0.0, 1e-6);
 }
 
+// A start state (SimulationStart): from an equilibrium at a step's end, perturbed, the run
+// re-equilibrates there and goes on; steps that end before the start time are not run.
+TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  Scenario s = test::inflation_scenario();
+  s.curves.push_back({"up-down", {{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}});
+  s.pressure->curve = "up-down";
+  StepSpec load = s.steps.front();
+  load.name = "load";
+  StepSpec unload = load;
+  unload.name = "unload";
+  unload.end_time = 2.0;
+  s.steps = {load, unload};
+  validate_scenario(s, mesh);
+  const SimulationResult full = simulate(s, mesh);
+  ASSERT_TRUE(full.converged) << full.message;
+  const int center = mesh.node_sets.at("center").front();
+
+  // The loaded equilibrium, every free node moved by up to 0.02 mm: the load step's end
+  // is solved again from there (a zero-length step), then the unload runs.
+  SimulationStart start;
+  start.positions = full.positions[0];
+  for (int k = 0; k < start.positions.size(); ++k) start.positions[k] += 0.02 * std::sin(1.7 * k);
+  start.time = 1.0;
+  const SimulationResult warm = simulate(s, mesh, {}, &start);
+  ASSERT_TRUE(warm.converged) << warm.message;
+  ASSERT_EQ(warm.steps.size(), 2u);
+  EXPECT_EQ(warm.steps[0].name, "load");
+  EXPECT_EQ(warm.steps[0].increments, 1);
+  EXPECT_LT(warm.steps[0].newton_iterations, full.steps[0].newton_iterations);
+  EXPECT_LT((warm.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
+  EXPECT_NEAR(warm.positions[1][3 * center + 2], 0.0, 1e-6);
+
+  // Started within the unload step: the load step is skipped, not reported.
+  start.positions = full.positions[0];
+  start.time = 1.0 + 1e-3;
+  const SimulationResult later = simulate(s, mesh, {}, &start);
+  ASSERT_TRUE(later.converged) << later.message;
+  ASSERT_EQ(later.steps.size(), 1u);
+  EXPECT_EQ(later.steps[0].name, "unload");
+  EXPECT_NEAR(later.positions[0][3 * center + 2], 0.0, 1e-6);
+}
+
 TEST(Protocol, FailedIncrementsAreCutBackAndTheStepStillConverges) {
   const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
   Scenario s = test::inflation_scenario();
