@@ -39,7 +39,9 @@ NewtonReport solve_newton(const Problem& problem, VectorXd* y, LinearSolver* lin
   report.residual_history.push_back(residual_norm);
   for (int iteration = 0;; ++iteration) {
     report.residual = residual_norm;
-    if (residual_norm <= options.residual_tolerance) {
+    // A norm that overflows (entries beyond ~1e154) is no convergence, whatever the
+    // tolerance (an infinite one: forces that overflow at the start, ModelProblem).
+    if (residual_norm <= options.residual_tolerance && std::isfinite(residual_norm)) {
       report.status = NewtonStatus::converged;
       report.iterations = iteration;
       return report;

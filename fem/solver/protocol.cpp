@@ -131,7 +131,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
   const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler, options.timings);
   const double scale = damped.force_scale(trial);
-  const double tolerance = std::max(options.absolute_tolerance, options.relative_tolerance * scale);
+  double tolerance = std::max(options.absolute_tolerance, options.relative_tolerance * scale);
   constexpr double min_factor = 1e-12, max_factor = 4096.0, max_growth = 4.0;
   const bool by_energy = options.step_control == StepControl::energy;
   double factor = 1.0;
@@ -167,7 +167,13 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     report.residual = norm;
     report.iterations = step;
     *rounds = step;
-    if (norm <= tolerance) {
+    if (norm <= tolerance && options.confirm_at_solution) {
+      // Judged by the forces at the solution as well (SteppingOptions::confirm_at_solution).
+      const double at_solution = std::max(options.absolute_tolerance,
+                                          options.relative_tolerance * damped.force_scale(trial));
+      tolerance = std::min(tolerance, at_solution);
+    }
+    if (norm <= tolerance && std::isfinite(norm)) {  // an overflowing norm: no convergence
       report.status = NewtonStatus::converged;
       *y = trial;
       return report;
@@ -340,9 +346,19 @@ NewtonReport solve_increment(Model& model, double t, const SteppingOptions& opti
   for (int round = 0;; ++round) {
     report = solve_static(static_problem, options, linear_solver, &trial);
     *iterations += report.iterations;
-    if (!report.converged() || round >= max_admission_rounds ||
-        !model.update_iterate(model.full_state(trial, t)))
+    if (!report.converged()) break;
+    // Judged by the forces at the solution as well (SteppingOptions::confirm_at_solution):
+    // solved again from there, with the tolerance taken there, while the residual is above.
+    if (options.confirm_at_solution &&
+        report.residual >
+            std::max(options.absolute_tolerance,
+                     options.relative_tolerance * static_problem.force_scale(trial))) {
+      if (round < max_admission_rounds) continue;
+      report.status = NewtonStatus::max_iterations;
+      report.message = "the residual is above the tolerance of the forces at the solution";
       break;
+    }
+    if (round >= max_admission_rounds || !model.update_iterate(model.full_state(trial, t))) break;
   }
   if (report.converged()) *y = trial;
   return report;

@@ -87,6 +87,13 @@ struct SteppingOptions {
   /// its own; 0 factorizes at every step (scenarios default to 40, SolverSpec). See
   /// protocol.cpp.
   int held_factor_iterations = 0;
+  /// Confirm each increment's convergence against the force scale at its solution too
+  /// (the residual tolerance is relative to the forces in balance at the increment's start,
+  /// see ModelProblem::force_scale): for a run started from a state that is not in balance
+  /// (SimulationStart), whose forces can be orders of magnitude beyond the solution's, so
+  /// that a tolerance taken there alone would pass states far from equilibrium. Off by
+  /// default (an increment started at an equilibrium is judged by it).
+  bool confirm_at_solution = false;
   int easy_iterations = 5;            ///< increments converging within this grow
   double growth = 1.5;
   double cutback = 0.5;

@@ -185,6 +185,8 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
   build.stepping.timings = hooks.timings;
   build.stepping.on_attempt = hooks.on_attempt;
   build.stepping.on_step = hooks.on_step;
+  // A start state need not be in balance: its forces must not set the tolerance alone.
+  build.stepping.confirm_at_solution = start != nullptr;
   SolverWorkspace workspace;
   workspace.linear_solver.set_timings(hooks.timings);
   const std::optional<ClinicalMetricsOptions> metrics =

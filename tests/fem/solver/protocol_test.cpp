@@ -119,6 +119,15 @@ TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   EXPECT_LT((warm.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_NEAR(warm.positions[1][3 * center + 2], 0.0, 1e-6);
 
+  // A start far from balance, the dome three times as high: its membrane forces are
+  // orders of magnitude beyond the solution's, and a tolerance taken from them alone would
+  // pass a state far from equilibrium (SteppingOptions::confirm_at_solution).
+  start.positions = full.positions[0];
+  for (int node = 0; node < mesh.node_count(); ++node) start.positions[3 * node + 2] *= 3.0;
+  const SimulationResult stretched = simulate(s, mesh, {}, &start);
+  ASSERT_TRUE(stretched.converged) << stretched.message;
+  EXPECT_LT((stretched.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
+
   // Started within the unload step: the load step is skipped, not reported.
   start.positions = full.positions[0];
   start.time = 1.0 + 1e-3;
