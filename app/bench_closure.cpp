@@ -32,7 +32,8 @@
 // is closed at mesh size H, its closed state carried to the next level's mesh
 // (fem/valve/state_transfer.hpp) and solved there from it at full load (SimulationStart at
 // the last step's end), down to the benchmarked mesh. The wall counts every level; the
-// time shares and the step summary are the last level's.
+// time shares and the step summary are the last level's. It reaches the ramp's
+// equilibrium, in no fewer steps (README, "Closure benchmark").
 #include <omp.h>
 
 #include <algorithm>
