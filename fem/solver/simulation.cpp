@@ -191,6 +191,8 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
   workspace.linear_solver.set_timings(hooks.timings);
   const std::optional<ClinicalMetricsOptions> metrics =
       scenario.metrics.enabled ? std::optional(metrics_options(scenario, mesh)) : std::nullopt;
+  VP_CHECK(!start || start->positions.size() == model.dof_count(),
+           "the start state has the wrong number of DOFs");
   double time = start ? start->time : 0.0;
   VectorXd y = model.free_part(start ? start->positions : model.reference());
   bool started = start == nullptr;  // a start's state notified to the terms

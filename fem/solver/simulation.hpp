@@ -75,7 +75,8 @@ struct SimulationHooks {
 ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mesh);
 
 /// A state to start the protocol from instead of the reference at time 0: `positions`
-/// (full DOF vector, constrained DOFs overwritten by their curves at `time`), taken as
+/// (full DOF vector of the mesh's size, constrained DOFs overwritten by their curves at
+/// `time`; the terms' history, e.g. the contact pair filter, is formed anew there), taken as
 /// converged at `time`. Steps that end before `time` are not run (nor reported; their
 /// term activations are applied); the first step that ends at or after it runs from
 /// there, so a start at the last step's end time solves only the final equilibrium from
