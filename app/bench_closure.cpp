@@ -9,6 +9,7 @@
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 //                           [--pairs points|elements] [--held-factor N]
 //                           [--scenario FILE] [--trace-steps FILE] [--coarse H]...
+//                           [--start-state FILE]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -34,6 +35,9 @@
 // the last step's end), down to the benchmarked mesh. The wall counts every level; the
 // time shares and the step summary are the last level's. It reaches the ramp's
 // equilibrium, in no fewer steps (README, "Closure benchmark").
+// --start-state FILE solves the closure at full load from a saved state (--save-state) of
+// the same valve and mesh instead (SimulationStart): from the closed state itself it
+// measures what a warm start costs when the contact pair filter is formed anew there.
 #include <omp.h>
 
 #include <algorithm>
@@ -373,6 +377,7 @@ int main(int argc, char** argv) {
   int rounds = -1, log_every = 50, samples = 1, held_factor = -1;
   bool log = false;
   std::string out, settings, save_state, load_state, pairs, scenario_file, trace_file;
+  std::string start_state;
   bool valve_or_mesh_given = false;
   bool roa_variants = false;
   bool fold_map = false;
@@ -383,12 +388,13 @@ int main(int argc, char** argv) {
       "  [--samples N] [--set \"generator_key = value\"]... [--save-state FILE]\n"
       "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
       "  [--pairs points|elements] [--held-factor N] [--scenario FILE]\n"
-      "  [--trace-steps FILE] [--coarse H]...   (see the file comment)\n";
+      "  [--trace-steps FILE] [--coarse H]... [--start-state FILE]   (see the file comment)\n";
   if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
           argc, argv,
-          {"--valve", "--mesh-size", "--damping", "--increment", "--rounds", "--log", "--log-every",
-           "--out", "--samples", "--set", "--save-state", "--load-state", "--roa-variants",
-           "--fold-map", "--pairs", "--held-factor", "--scenario", "--trace-steps", "--coarse"},
+          {"--valve",       "--mesh-size",  "--damping",      "--increment", "--rounds",
+           "--log",         "--log-every",  "--out",          "--samples",   "--set",
+           "--save-state",  "--load-state", "--roa-variants", "--fold-map",  "--pairs",
+           "--held-factor", "--scenario",   "--trace-steps",  "--coarse",    "--start-state"},
           "valveplan-bench-closure", usage))
     return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -413,6 +419,7 @@ int main(int argc, char** argv) {
     if (key == "--pairs") pairs = value;
     if (key == "--held-factor") held_factor = std::stoi(value);
     if (key == "--coarse") coarse_sizes.push_back(std::stod(value));
+    if (key == "--start-state") start_state = value;
   }
   if (!scenario_file.empty() && valve_or_mesh_given) {
     std::fprintf(stderr,
@@ -485,10 +492,18 @@ int main(int argc, char** argv) {
     if (roa_variants) print_roa_variants(valve, scenario, x);
     return 0;
   }
-  const std::optional<SimulationStart> carried =
-      coarse_sizes.empty()
-          ? std::nullopt
-          : std::optional(close_coarse_levels(written, coarse_sizes, valve, scenario));
+  if (!start_state.empty() && !coarse_sizes.empty()) {
+    std::fprintf(stderr, "valveplan-bench-closure: --start-state excludes --coarse\n%s",
+                 usage.c_str());
+    return 2;
+  }
+  std::optional<SimulationStart> carried;
+  if (!coarse_sizes.empty()) carried = close_coarse_levels(written, coarse_sizes, valve, scenario);
+  if (!start_state.empty()) {
+    carried.emplace();
+    carried->positions = read_state(start_state, valve.mesh.node_count());
+    carried->time = scenario.steps.back().end_time;
+  }
   const SimulationResult result =
       simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr);
   const double wall = seconds_since(start);
