@@ -331,9 +331,12 @@ void print_roa_variants(const ValveModel& valve, const Scenario& scenario, const
 // Mesh sequencing (--coarse): closes `written` at each of `sizes` in turn, each level from
 // the one before carried to its mesh, and returns the last level's closed state carried to
 // `valve` (scenario `completed`) as the start of its solve at full load. Prints a line per
-// level. A level that fails ends the sequence with the last closed state it reached.
-SimulationStart close_coarse_levels(const Scenario& written, const std::vector<double>& sizes,
-                                    const ValveModel& valve, const Scenario& completed) {
+// level. A level that fails ends the sequence with the last closed state it reached; none
+// closed: no start (the closure runs as without --coarse).
+std::optional<SimulationStart> close_coarse_levels(const Scenario& written,
+                                                   const std::vector<double>& sizes,
+                                                   const ValveModel& valve,
+                                                   const Scenario& completed) {
   std::optional<ValveModel> previous;
   VectorXd previous_state;
   auto start_on = [&](const ValveModel& next, const Scenario& next_scenario) {
@@ -361,12 +364,7 @@ SimulationStart close_coarse_levels(const Scenario& written, const std::vector<d
     previous = std::move(level_valve);
     previous_state = closed.positions.back();
   }
-  if (!previous) {
-    // No level closed: start from the reference as without --coarse.
-    SimulationStart reference;
-    reference.positions = valve.mesh.reference_positions();
-    return reference;
-  }
+  if (!previous) return std::nullopt;
   return start_on(valve, completed);
 }
 
@@ -420,6 +418,11 @@ int main(int argc, char** argv) {
     if (key == "--held-factor") held_factor = std::stoi(value);
     if (key == "--coarse") coarse_sizes.push_back(std::stod(value));
     if (key == "--start-state") start_state = value;
+  }
+  if (!start_state.empty() && !coarse_sizes.empty()) {
+    std::fprintf(stderr, "valveplan-bench-closure: --start-state excludes --coarse\n%s",
+                 usage.c_str());
+    return 2;
   }
   if (!scenario_file.empty() && valve_or_mesh_given) {
     std::fprintf(stderr,
@@ -491,11 +494,6 @@ int main(int argc, char** argv) {
                          coaptation_gap(valve.mesh, x, metrics_options(scenario, valve.mesh)));
     if (roa_variants) print_roa_variants(valve, scenario, x);
     return 0;
-  }
-  if (!start_state.empty() && !coarse_sizes.empty()) {
-    std::fprintf(stderr, "valveplan-bench-closure: --start-state excludes --coarse\n%s",
-                 usage.c_str());
-    return 2;
   }
   std::optional<SimulationStart> carried;
   if (!coarse_sizes.empty()) carried = close_coarse_levels(written, coarse_sizes, valve, scenario);
@@ -623,7 +621,9 @@ int main(int argc, char** argv) {
       const double change = 0.01 * ((k + 1) / 2) * (k % 2 == 1 ? -1.0 : 1.0);
       Scenario varied = scenario;
       varied.solver.mass_damping = scenario.solver.mass_damping * (1.0 + change);
-      all.push_back(sample_of(simulate(varied, valve.mesh), varied.solver.mass_damping));
+      // From the same start as the first sample (--coarse, --start-state), if any.
+      all.push_back(sample_of(simulate(varied, valve.mesh, {}, carried ? &*carried : nullptr),
+                              varied.solver.mass_damping));
       print_sample(all.back());
     }
     auto column = [&](auto field) {

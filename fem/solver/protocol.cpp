@@ -13,14 +13,18 @@
 namespace valveplan::fem {
 namespace {
 
+// The residual tolerance [N] relative to a force scale (ModelProblem::force_scale), never
+// below the absolute floor.
+double residual_tolerance(const SteppingOptions& options, double force_scale) {
+  return std::max(options.absolute_tolerance, options.relative_tolerance * force_scale);
+}
+
 // Newton on the static problem at time t from *y, with the tolerance relative to the
 // forces in balance at the start.
 NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& options,
                           LinearSolver* linear_solver, VectorXd* y) {
   NewtonOptions newton = options.newton;
-  const double scale = problem.force_scale(*y);
-  newton.residual_tolerance =
-      std::max(options.absolute_tolerance, options.relative_tolerance * scale);
+  newton.residual_tolerance = residual_tolerance(options, problem.force_scale(*y));
   return solve_newton(problem, y, linear_solver, newton);
 }
 
@@ -131,7 +135,7 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
   const ModelProblem damped(model, t, {&inertia}, &workspace->damped_assembler, options.timings);
   const double scale = damped.force_scale(trial);
-  double tolerance = std::max(options.absolute_tolerance, options.relative_tolerance * scale);
+  double tolerance = residual_tolerance(options, scale);
   constexpr double min_factor = 1e-12, max_factor = 4096.0, max_growth = 4.0;
   const bool by_energy = options.step_control == StepControl::energy;
   double factor = 1.0;
@@ -167,12 +171,8 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
     report.residual = norm;
     report.iterations = step;
     *rounds = step;
-    if (norm <= tolerance && options.confirm_at_solution) {
-      // Judged by the forces at the solution as well (SteppingOptions::confirm_at_solution).
-      const double at_solution = std::max(options.absolute_tolerance,
-                                          options.relative_tolerance * damped.force_scale(trial));
-      tolerance = std::min(tolerance, at_solution);
-    }
+    if (norm <= tolerance && options.confirm_at_solution)  // SteppingOptions: at the solution too
+      tolerance = std::min(tolerance, residual_tolerance(options, damped.force_scale(trial)));
     if (norm <= tolerance && std::isfinite(norm)) {  // an overflowing norm: no convergence
       report.status = NewtonStatus::converged;
       *y = trial;
@@ -350,9 +350,7 @@ NewtonReport solve_increment(Model& model, double t, const SteppingOptions& opti
     // Judged by the forces at the solution as well (SteppingOptions::confirm_at_solution):
     // solved again from there, with the tolerance taken there, while the residual is above.
     if (options.confirm_at_solution &&
-        report.residual >
-            std::max(options.absolute_tolerance,
-                     options.relative_tolerance * static_problem.force_scale(trial))) {
+        report.residual > residual_tolerance(options, static_problem.force_scale(trial))) {
       if (round < max_admission_rounds) continue;
       report.status = NewtonStatus::max_iterations;
       report.message = "the residual is above the tolerance of the forces at the solution";

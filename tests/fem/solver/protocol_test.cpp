@@ -66,8 +66,9 @@ TEST(Protocol, PrescribedStretchGivesTheUniaxialStress) {
   }
 }
 
-TEST(Protocol, LoadThenUnloadReturnsToTheFlatState) {
-  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+// The disc inflated to the pressure and back: steps "load" (time 0 -> 1) and "unload"
+// (1 -> 2) on one up-down curve.
+Scenario load_unload_scenario() {
   Scenario s = test::inflation_scenario();
   s.curves.push_back({"up-down", {{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}});
   s.pressure->curve = "up-down";
@@ -77,6 +78,12 @@ TEST(Protocol, LoadThenUnloadReturnsToTheFlatState) {
   unload.name = "unload";
   unload.end_time = 2.0;
   s.steps = {load, unload};
+  return s;
+}
+
+TEST(Protocol, LoadThenUnloadReturnsToTheFlatState) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  const Scenario s = load_unload_scenario();
   validate_scenario(s, mesh);
   const SimulationResult r = simulate(s, mesh);
   ASSERT_TRUE(r.converged) << r.message;
@@ -90,15 +97,7 @@ TEST(Protocol, LoadThenUnloadReturnsToTheFlatState) {
 // re-equilibrates there and goes on; steps that end before the start time are not run.
 TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
-  Scenario s = test::inflation_scenario();
-  s.curves.push_back({"up-down", {{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}});
-  s.pressure->curve = "up-down";
-  StepSpec load = s.steps.front();
-  load.name = "load";
-  StepSpec unload = load;
-  unload.name = "unload";
-  unload.end_time = 2.0;
-  s.steps = {load, unload};
+  const Scenario s = load_unload_scenario();
   validate_scenario(s, mesh);
   const SimulationResult full = simulate(s, mesh);
   ASSERT_TRUE(full.converged) << full.message;
