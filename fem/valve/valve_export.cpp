@@ -1,9 +1,12 @@
 // Valve export (see the header).
 #include "fem/valve/valve_export.hpp"
 
+#include <utility>
+
 #include "fem/core/check.hpp"
 #include "fem/io/abaqus_writer.hpp"
 #include "fem/io/atomic_file.hpp"
+#include "fem/io/febio_anchors.hpp"
 #include "fem/io/vtk_writer.hpp"
 #include "fem/valve/valve_side_file.hpp"
 
@@ -18,13 +21,6 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
   if (scenario.steps.size() > 1)
     throw ConfigError("steps", "the FEBio export writes one step; the scenario has " +
                                    std::to_string(scenario.steps.size()));
-  if (!scenario.anchors.empty())
-    throw ConfigError("anchor",
-                      "the FEBio export cannot write anchor springs (node set '" +
-                          scenario.anchors.front().node_set +
-                          "', a compliant annulus): FEBio has no spring to a fixed point that "
-                          "reproduces them, and without them the annulus would be free; export "
-                          "with [annulus] support = \"pinned\" or fixed boundary conditions");
   ValveFebioOptions options;
   options.thickness = scenario.thickness;
   options.material = scenario.material;
@@ -37,6 +33,7 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario) {
   options.curves = scenario.curves;
   if (!scenario.steps.empty()) options.step = scenario.steps.front();
   options.solver = scenario.solver;
+  options.anchors = scenario.anchors;
   return options;
 }
 
@@ -66,13 +63,26 @@ FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions&
   return model;
 }
 
+namespace {
+// The valve's mesh with the options' anchors as ground springs (febio_anchors.hpp), and the
+// export around it.
+std::pair<Mesh, FebioExport> febio_mesh_and_model(const ValveModel& valve,
+                                                  const ValveFebioOptions& options) {
+  std::pair<Mesh, FebioExport> result{valve.mesh, valve_febio_export(valve, options)};
+  add_ground_springs(options.anchors, options.ground_spring_length, &result.first, &result.second);
+  return result;
+}
+}  // namespace
+
 void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options,
                      const std::filesystem::path& file) {
-  write_febio(valve.mesh, valve_febio_export(valve, options), file);
+  const auto [mesh, model] = febio_mesh_and_model(valve, options);
+  write_febio(mesh, model, file);
 }
 
 void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options, std::ostream& out) {
-  write_febio(valve.mesh, valve_febio_export(valve, options), out);
+  const auto [mesh, model] = febio_mesh_and_model(valve, options);
+  write_febio(mesh, model, out);
 }
 
 void write_valve_vtk(const ValveModel& valve, const std::filesystem::path& file) {

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <vector>
 
+#include "fem/io/febio_anchors.hpp"
 #include "fem/io/febio_writer.hpp"
 #include "fem/io/scenario.hpp"
 #include "fem/valve/valve_model.hpp"
@@ -39,15 +40,17 @@ struct ValveFebioOptions {
   std::vector<CurveSpec> curves;         ///< "ramp" is always defined
   StepSpec step;
   SolverSpec solver;
+  /// Anchor springs (a compliant annulus), written as linear springs to fixed ground nodes
+  /// ground_spring_length away along x, y and z (add_ground_springs, febio_anchors.hpp).
+  std::vector<AnchorSpec> anchors;
+  double ground_spring_length = default_ground_spring_length;  ///< L [mm]
 };
 
 /// The options of a scenario: thickness, material, pressure, contact, springs (a completed
 /// valve scenario holds the chord groups with the file's overrides), curves, solver and
 /// its boundary conditions (then pin_annulus/pin_papillary are off: the scenario says what
-/// is fixed). Throws ConfigError("steps", ...) when the scenario has more than one step
-/// (the export writes one FEBio step), ConfigError("anchor", ...) when it has anchor
-/// springs (a compliant annulus): FEBio has no spring to a fixed point that reproduces
-/// them, and leaving them out would free the annulus.
+/// is fixed) and its anchor springs (a compliant annulus). Throws ConfigError("steps", ...)
+/// when the scenario has more than one step (the export writes one FEBio step).
 ValveFebioOptions febio_options_from_scenario(const Scenario& scenario);
 
 /// The FebioExport of `valve`: the options' springs (by default one nonlinear spring per
@@ -55,7 +58,9 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario);
 /// contact on the leaflets ("leaflets" set when the options leave the surface empty).
 FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options);
 
-/// Writes valve_febio_export(valve, options) with write_febio (atomic).
+/// Writes valve_febio_export(valve, options) with write_febio (atomic), the options'
+/// anchors added to the mesh and the model as ground springs (add_ground_springs): the file
+/// then has 3 ground nodes and 3 springs per anchored node after the valve's own.
 void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options,
                      const std::filesystem::path& file);
 void write_valve_feb(const ValveModel& valve, const ValveFebioOptions& options, std::ostream& out);

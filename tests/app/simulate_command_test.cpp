@@ -282,8 +282,13 @@ TEST_F(ProgramTest, ExportWritesTheValveAndItsSideFile) {
                    {"unknown export format '.stl'"});
   const std::filesystem::path compliant =
       write("compliant.toml", "valve = \"builtin:normal\"\n[annulus]\nsupport = \"compliant\"\n");
-  expect_bad_input(run("export " + compliant.string() + " --out " + (output_ / "v.feb").string()),
-                   {"anchor", "compliant annulus"});
+  // A compliant annulus goes out as springs to fixed ground nodes (febio_anchors.hpp).
+  const ProgramRun anchored =
+      run("export " + compliant.string() + " --out " + (folder_ / "compliant.feb").string());
+  EXPECT_EQ(anchored.exit_code, 0) << anchored.err;
+  EXPECT_NE(
+      read_file(folder_ / "compliant.feb").find("name=\"anchor_annulus\" type=\"linear spring\""),
+      std::string::npos);
   write("plate.inp", std::string(plate_nodes) + plate_elements);
   expect_bad_input(
       run("export " + this->scenario("").string() + " --out " + (output_ / "v.feb").string()),

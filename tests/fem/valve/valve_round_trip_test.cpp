@@ -171,13 +171,25 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   scenario.steps.resize(2);
   EXPECT_THROW(febio_options_from_scenario(scenario), ConfigError);
   scenario.steps.clear();
-  // A compliant annulus (anchor springs) has no FEBio counterpart: refused, not dropped.
+  // A compliant annulus (anchor springs): linear springs to fixed ground nodes, 3 per
+  // annulus node, after the valve's own nodes (febio_anchors.hpp).
   scenario.anchors.push_back(AnchorSpec{"annulus", 0.3});
-  try {
-    febio_options_from_scenario(scenario);
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "anchor");
+  std::ostringstream compliant;
+  write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), compliant);
+  const std::string anchored = compliant.str();
+  EXPECT_NE(anchored.find("name=\"anchor_annulus\" type=\"linear spring\">\n      <E>0.3</E>"),
+            std::string::npos);
+  EXPECT_NE(anchored.find("<NodeSet name=\"anchor_annulus_ground\">"), std::string::npos);
+  EXPECT_NE(anchored.find("<bc name=\"fixed_anchor_annulus_ground\" "
+                          "node_set=\"anchor_annulus_ground\" type=\"zero displacement\">"),
+            std::string::npos);
+  {
+    const FebioMesh febio = parse_febio(anchored, "compliant.feb");
+    const Mesh& read = febio.source.mesh;
+    const std::size_t annulus = normal_valve().mesh.node_sets.at("annulus").size();
+    EXPECT_EQ(read.nodes.size(), normal_valve().mesh.nodes.size() + 3 * annulus);
+    EXPECT_EQ(read.springs.size(), normal_valve().mesh.springs.size() + 3 * annulus);
+    EXPECT_EQ(read.spring_sets.at("anchor_annulus").size(), 3 * annulus);
   }
   scenario.anchors.clear();
   scenario.steps.resize(1);
