@@ -56,6 +56,8 @@ ValveFebioOptions febio_options_from_scenario(const Scenario& scenario);
 /// The FebioExport of `valve`: the options' springs (by default one nonlinear spring per
 /// chord group, chord_spring_specs), pins on "annulus" and "papillary_tips", pressure and
 /// contact on the leaflets ("leaflets" set when the options leave the surface empty).
+/// Without the options' anchors, which add nodes and springs to the mesh: write_valve_feb
+/// adds them (add_ground_springs on a copy of the mesh and on this export).
 FebioExport valve_febio_export(const ValveModel& valve, const ValveFebioOptions& options);
 
 /// Writes valve_febio_export(valve, options) with write_febio (atomic), the options'
