@@ -9,7 +9,7 @@
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 //                           [--pairs points|elements] [--held-factor N]
 //                           [--scenario FILE] [--trace-steps FILE] [--coarse H]...
-//                           [--start-state FILE]
+//                           [--start-state FILE] [--start-history on|off]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -18,7 +18,8 @@
 // Every run prints the coaptation gap on cuts, an orifice estimate independent of the ROA
 // (fem/metrics/coaptation_gap.hpp). --roa-variants on also prints the ROA with the metric's
 // own parameters moved (patch h/2 and 2h, shrink step 0.3 and 0.8, 17 rays per cone).
-// --save-state FILE writes the closed state (raw doubles); --load-state FILE skips the
+// --save-state FILE writes the closed state (raw doubles) and FILE.history the terms'
+// history (SimulationResult::history); --load-state FILE skips the
 // closure and prints those two for a saved state of the same valve and mesh (or, with
 // FILE = reference, for the open reference).
 // --scenario FILE closes that scenario (a valve scenario, docs/scenario.md) instead of the
@@ -36,12 +37,15 @@
 // time shares and the step summary are the last level's. It reaches the ramp's
 // equilibrium, in no fewer steps (README, "Closure benchmark").
 // --start-state FILE solves the closure at full load from a saved state (--save-state) of
-// the same valve and mesh instead (SimulationStart): from the closed state itself it
-// measures what a warm start costs when the contact pair filter is formed anew there.
+// the same valve and mesh instead (SimulationStart), with the terms' history --save-state
+// wrote beside it (FILE.history: the contact pair filter the state was solved under), or,
+// with --start-history off, with that history formed anew at the state: from the closed
+// state itself this measures what a warm start costs with and without the filter carried.
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -246,6 +250,52 @@ VectorXd read_state(const std::string& path, int node_count) {
   return x;
 }
 
+/// The terms' history of a closed state (SimulationResult::history) to `path`: per term the
+/// counts of reals and integers (uint64), then the reals (doubles) and integers (int32), in
+/// native byte order, after the term count (uint64).
+void write_history(const std::string& path, const std::vector<TermHistory>& history) {
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error("cannot write " + path);
+  bool ok = true;
+  const auto put_count = [&](std::uint64_t n) { ok = ok && std::fwrite(&n, 8, 1, file) == 1; };
+  put_count(history.size());
+  for (const TermHistory& term : history) {
+    put_count(term.reals.size());
+    put_count(term.integers.size());
+    ok = ok && std::fwrite(term.reals.data(), sizeof(double), term.reals.size(), file) ==
+                   term.reals.size();
+    ok = ok && std::fwrite(term.integers.data(), sizeof(int), term.integers.size(), file) ==
+                   term.integers.size();
+  }
+  ok = std::fclose(file) == 0 && ok;
+  if (!ok) throw std::runtime_error("short write " + path);
+}
+
+/// A history written by write_history.
+std::vector<TermHistory> read_history(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw std::runtime_error("cannot read " + path);
+  bool ok = true;
+  const auto count = [&]() {
+    std::uint64_t n = 0;
+    ok = ok && std::fread(&n, 8, 1, file) == 1 && n < (std::uint64_t{1} << 32);
+    return ok ? n : 0;
+  };
+  std::vector<TermHistory> history(count());
+  for (TermHistory& term : history) {
+    term.reals.resize(count());
+    term.integers.resize(count());
+    ok = ok && std::fread(term.reals.data(), sizeof(double), term.reals.size(), file) ==
+                   term.reals.size();
+    ok = ok && std::fread(term.integers.data(), sizeof(int), term.integers.size(), file) ==
+                   term.integers.size();
+  }
+  ok = ok && std::fgetc(file) == EOF;
+  std::fclose(file);
+  if (!ok) throw std::runtime_error(path + " is not a history written by --save-state");
+  return history;
+}
+
 // The contact map of each commissural leaflet and two columns either side, one character
 // per shell (rows from the annulus down to the free edge; ' ' none, '.' < 1/3, 'o' < 2/3,
 // '#' more of its area in contact), to see how much of each commissure's fold is in contact.
@@ -376,6 +426,7 @@ int main(int argc, char** argv) {
   bool log = false;
   std::string out, settings, save_state, load_state, pairs, scenario_file, trace_file;
   std::string start_state;
+  bool start_history = true;
   bool valve_or_mesh_given = false;
   bool roa_variants = false;
   bool fold_map = false;
@@ -386,13 +437,15 @@ int main(int argc, char** argv) {
       "  [--samples N] [--set \"generator_key = value\"]... [--save-state FILE]\n"
       "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
       "  [--pairs points|elements] [--held-factor N] [--scenario FILE]\n"
-      "  [--trace-steps FILE] [--coarse H]... [--start-state FILE]   (see the file comment)\n";
+      "  [--trace-steps FILE] [--coarse H]... [--start-state FILE] [--start-history on|off]\n"
+      "  (see the file comment)\n";
   if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
           argc, argv,
-          {"--valve",       "--mesh-size",  "--damping",      "--increment", "--rounds",
-           "--log",         "--log-every",  "--out",          "--samples",   "--set",
-           "--save-state",  "--load-state", "--roa-variants", "--fold-map",  "--pairs",
-           "--held-factor", "--scenario",   "--trace-steps",  "--coarse",    "--start-state"},
+          {"--valve",        "--mesh-size",  "--damping",      "--increment", "--rounds",
+           "--log",          "--log-every",  "--out",          "--samples",   "--set",
+           "--save-state",   "--load-state", "--roa-variants", "--fold-map",  "--pairs",
+           "--held-factor",  "--scenario",   "--trace-steps",  "--coarse",    "--start-state",
+           "--start-history"},
           "valveplan-bench-closure", usage))
     return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -418,6 +471,7 @@ int main(int argc, char** argv) {
     if (key == "--held-factor") held_factor = std::stoi(value);
     if (key == "--coarse") coarse_sizes.push_back(std::stod(value));
     if (key == "--start-state") start_state = value;
+    if (key == "--start-history") start_history = value == "on";
   }
   if (!start_state.empty() && !coarse_sizes.empty()) {
     std::fprintf(stderr, "valveplan-bench-closure: --start-state excludes --coarse\n%s",
@@ -501,6 +555,7 @@ int main(int argc, char** argv) {
     carried.emplace();
     carried->positions = read_state(start_state, valve.mesh.node_count());
     carried->time = scenario.steps.back().end_time;
+    if (start_history) carried->history = read_history(start_state + ".history");
   }
   const SimulationResult result =
       simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr);
@@ -541,7 +596,10 @@ int main(int argc, char** argv) {
                   local.y(), local.z());
     }
     const VectorXd& x = result.positions.back();
-    if (!save_state.empty()) write_state(save_state, x);
+    if (!save_state.empty()) {
+      write_state(save_state, x);
+      write_history(save_state + ".history", result.history);
+    }
     double highest = -1e300;
     for (int e : valve.mesh.shell_sets.at("P2"))
       for (int k = 0; k < valve.mesh.shells[e].node_count(); ++k)

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fem/core/check.hpp"
 #include "fem/core/types.hpp"
 
 namespace valveplan::fem {
@@ -42,6 +43,14 @@ struct HessianBlocks {
   std::size_t count() const { return offsets.size() - 1; }
 };
 
+/// What a term keeps between accepted states (EnergyTerm::history), in a layout of the
+/// term's own; empty for a term that keeps nothing.
+struct TermHistory {
+  std::vector<double> reals;
+  std::vector<int> integers;
+  bool empty() const { return reals.empty() && integers.empty(); }
+};
+
 /// One additive term E(x) of the total potential. x holds all DOFs [mm, rad] of the model
 /// (3 per mesh node first, then any extra DOFs such as rigid bodies).
 ///
@@ -71,6 +80,18 @@ class EnergyTerm {
   /// pairs admitted at an iterate): the energy step control then re-evaluates it at the
   /// iterate to compare the two states under the same filter (protocol.cpp).
   virtual bool has_iterate_filter() const { return false; }
+  /// What the last accepted state was solved under that update_state cannot form again
+  /// from a state alone (the contact pair filter with its admissions, hinge angles unwrapped
+  /// past pi), so that a later run can start from that state as the equilibrium it was
+  /// (SimulationStart::history). Empty by default.
+  virtual TermHistory history() const { return {}; }
+  /// Takes a history() of a term built from the same mesh and parameters in place of what
+  /// update_state formed. Throws ConfigError ("start.history") when it does not fit; this
+  /// default accepts only an empty one.
+  virtual void restore_history(const TermHistory& history) {
+    if (!history.empty())
+      throw ConfigError("start.history", "term '" + std::string(name()) + "' keeps no history");
+  }
   /// False for follower loads: then value() is only a merit surrogate (see class comment).
   virtual bool is_conservative() const { return true; }
 

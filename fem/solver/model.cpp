@@ -107,4 +107,19 @@ void Model::restart_increment() {
     if (entry.active) entry.term->restart_increment();
 }
 
+std::vector<TermHistory> Model::history() const {
+  std::vector<TermHistory> result;
+  result.reserve(terms_.size());
+  for (const auto& entry : terms_) result.push_back(entry.term->history());
+  return result;
+}
+
+void Model::restore_history(const std::vector<TermHistory>& history) {
+  if (history.size() != terms_.size())
+    throw ConfigError("start.history", "has " + std::to_string(history.size()) +
+                                           " terms' histories; the model has " +
+                                           std::to_string(terms_.size()) + " terms");
+  for (std::size_t k = 0; k < terms_.size(); ++k) terms_[k].term->restore_history(history[k]);
+}
+
 }  // namespace valveplan::fem

@@ -65,6 +65,12 @@ class Model {
   bool update_iterate(const VectorXd& x);  ///< whether any term's filter changed
   void revert_iterate();
   void restart_increment();
+  /// EnergyTerm::history of every term, active or not, in the order they were added.
+  std::vector<TermHistory> history() const;
+  /// EnergyTerm::restore_history of every term from a history() of a model built from the
+  /// same scenario and mesh. Throws ConfigError ("start.history") for another term count or
+  /// a term's history that does not fit.
+  void restore_history(const std::vector<TermHistory>& history);
 
  private:
   void add_constraint(int dof, double displacement, int curve);

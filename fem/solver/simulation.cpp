@@ -210,6 +210,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
       for (const auto& [group, active] : step.group_activation)
         model.set_group_active(group, active);
       model.update_state(model.full_state(y, time));
+      if (!start->history.empty()) model.restore_history(start->history);
       started = true;
     }
     const StepOutcome outcome =
@@ -234,6 +235,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
     }
     const VectorXd x = model.full_state(y, time);
     result.positions.push_back(x);
+    result.history = model.history();
     ElementFields fields = element_fields(build, mesh, x);
     if (metrics) {
       ClinicalMetrics values =

@@ -48,6 +48,9 @@ struct SimulationResult {
   std::vector<ElementFields> fields;  ///< fields at the end of each step
   /// Clinical metrics at the end of each step (scenario.metrics.enabled; else empty).
   std::vector<ClinicalMetrics> metrics;
+  /// The terms' history at the last converged state (Model::history: the filter it was
+  /// solved under), for a later run to start from positions.back() (SimulationStart).
+  std::vector<TermHistory> history;
 };
 
 /// fraction in [0, 1] of the whole protocol, and a short message.
@@ -76,14 +79,22 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
 
 /// A state to start the protocol from instead of the reference at time 0: `positions`
 /// (full DOF vector of the mesh's size, constrained DOFs overwritten by their curves at
-/// `time`; the terms' history, e.g. the contact pair filter, is formed anew there), taken as
-/// converged at `time`. Steps that end before `time` are not run (nor reported; their
-/// term activations are applied); the first step that ends at or after it runs from
-/// there, so a start at the last step's end time solves only the final equilibrium from
-/// `positions` (a warm start).
+/// `time`), taken as converged at `time`. Steps that end before `time` are not run (nor
+/// reported; their term activations are applied); the first step that ends at or after it
+/// runs from there, so a start at the last step's end time solves only the final
+/// equilibrium from `positions` (a warm start).
+/// The terms' history (the contact pair filter, unwrapped hinge angles) is formed anew at
+/// `positions` when `history` is empty. A closed state is an equilibrium under the filter of
+/// its last increment, which that forms anew without the pairs admitted at the increment's
+/// iterates that no longer face at the end: the prolapse's closed state is then out of
+/// balance by 0.018 N and takes 147 steps to settle again. With `history` (a
+/// SimulationResult::history of the same scenario and mesh, or one whose terms are built
+/// alike), that filter is restored instead (Model::restore_history; ConfigError
+/// "start.history" when it does not fit): the state is the equilibrium it was solved as.
 struct SimulationStart {
   VectorXd positions;
   double time = 0.0;
+  std::vector<TermHistory> history;  ///< per model term (Model::history); empty = anew
 };
 
 /// Runs the scenario, from the reference at time 0 or from `start`. Never throws on

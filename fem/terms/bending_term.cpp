@@ -299,6 +299,32 @@ void BendingTerm::update_state(const VectorXd& x) {
   record(&quad_pairs_);
 }
 
+TermHistory BendingTerm::history() const {
+  TermHistory history;
+  history.reals.reserve(hinge_count());
+  const auto record = [&](const auto& hinges) {
+    for (const auto& hinge : hinges) history.reals.push_back(hinge.rest.accepted_change);
+  };
+  record(triangle_pairs_);
+  record(mixed_pairs_);
+  record(quad_pairs_);
+  return history;
+}
+
+void BendingTerm::restore_history(const TermHistory& history) {
+  if (history.reals.size() != static_cast<std::size_t>(hinge_count()) || !history.integers.empty())
+    throw ConfigError("start.history",
+                      "the bending term's history has " + std::to_string(history.reals.size()) +
+                          " angles; this term has " + std::to_string(hinge_count()) + " hinges");
+  std::size_t k = 0;
+  const auto take = [&](auto* hinges) {
+    for (auto& hinge : *hinges) hinge.rest.accepted_change = history.reals[k++];
+  };
+  take(&triangle_pairs_);
+  take(&mixed_pairs_);
+  take(&quad_pairs_);
+}
+
 std::vector<double> BendingTerm::hinge_stiffnesses() const {
   std::vector<double> out;
   out.reserve(hinge_count());

@@ -91,6 +91,11 @@ class BendingTerm final : public EnergyTerm {
   /// folded past pi keeps its sign on the way (see hinge_bending_kernel.hpp). Folds within
   /// one increment beyond pi from the accepted state are still wrapped.
   void update_state(const VectorXd& x) override;
+  /// reals = each hinge's unwrapped angle change at the last accepted state [rad] (the
+  /// order of hinge_angle_changes); no integers.
+  TermHistory history() const override;
+  /// Takes those changes; throws ConfigError ("start.history") unless there is one per hinge.
+  void restore_history(const TermHistory& history) override;
   /// k per hinge [N mm], same order.
   std::vector<double> hinge_stiffnesses() const;
   /// D [N mm].

@@ -298,6 +298,9 @@ void ContactTerm::update_state(const VectorXd& x) {
   std::vector<Vec3> y = gauss_point_positions(x);
   for (const Vec3& p : y) VP_CHECK(p.allFinite(), "accepted state is not finite");
   if (!candidates_.covers(y)) rebuild_candidates(y);
+  solved_positions_ = std::move(accepted_positions_);
+  solved_normals_ = std::move(accepted_normals_);
+  solved_log_ = admitted_log_;
   accepted_normals_ = gauss_point_normals(x);
   accepted_positions_ = std::move(y);
   const bool elements = selection_ == ContactPairSelection::elements;
@@ -345,6 +348,62 @@ void ContactTerm::revert_iterate() {
 void ContactTerm::restart_increment() {
   admitted_before_last_ = accepted_admissions_;
   revert_iterate();
+}
+
+TermHistory ContactTerm::history() const {
+  const bool updated = !solved_positions_.empty();  // else: the reference's, as accepted
+  const std::vector<Vec3>& positions = updated ? solved_positions_ : accepted_positions_;
+  const std::vector<Vec3>& normals = updated ? solved_normals_ : accepted_normals_;
+  const std::vector<std::pair<int, int>>& log = updated ? solved_log_ : admitted_log_;
+  TermHistory history;
+  history.reals.reserve(6 * positions.size());
+  for (const std::vector<Vec3>* points : {&positions, &normals})
+    for (const Vec3& p : *points) history.reals.insert(history.reals.end(), p.data(), p.data() + 3);
+  history.integers.reserve(1 + 2 * log.size());
+  history.integers.push_back(selection_ == ContactPairSelection::elements ? 1 : 0);
+  for (const auto& [a, b] : log) history.integers.insert(history.integers.end(), {a, b});
+  return history;
+}
+
+void ContactTerm::restore_history(const TermHistory& history) {
+  const std::size_t n = gauss_points_.size();
+  const bool elements = selection_ == ContactPairSelection::elements;
+  const int units = static_cast<int>(elements ? elements_.size() : n);
+  const auto fail = [](const std::string& why) {
+    throw ConfigError("start.history", "the contact term's history " + why);
+  };
+  if (history.reals.size() != 6 * n)
+    fail("has " + std::to_string(history.reals.size()) + " numbers; this term's " +
+         std::to_string(n) + " Gauss points need " + std::to_string(6 * n));
+  if (history.integers.empty() || history.integers.size() % 2 == 0)
+    fail("has no selection and pairs");
+  if (history.integers[0] != (elements ? 1 : 0))
+    fail("is of the other pair selection ('" + std::string(elements ? "points" : "elements") +
+         "')");
+  for (std::size_t k = 1; k < history.integers.size(); ++k)
+    if (history.integers[k] < 0 || history.integers[k] >= units)
+      fail("admits unit " + std::to_string(history.integers[k]) + " of " + std::to_string(units));
+  std::vector<Vec3> positions(n), normals(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    positions[i] = Vec3(history.reals[3 * i], history.reals[3 * i + 1], history.reals[3 * i + 2]);
+    const std::size_t m = 3 * (n + i);
+    normals[i] = Vec3(history.reals[m], history.reals[m + 1], history.reals[m + 2]);
+  }
+  accepted_positions_ = positions;
+  accepted_normals_ = normals;
+  admitted_partners_.assign(units, {});
+  admitted_log_.clear();
+  for (std::size_t k = 1; k + 1 < history.integers.size(); k += 2) {
+    const int a = history.integers[k], b = history.integers[k + 1];
+    admitted_partners_[a].push_back(b);
+    admitted_partners_[b].push_back(a);
+    admitted_log_.emplace_back(a, b);
+  }
+  accepted_admissions_ = admitted_log_.size();
+  admitted_before_last_ = accepted_admissions_;
+  solved_positions_ = std::move(positions);
+  solved_normals_ = std::move(normals);
+  solved_log_ = admitted_log_;
 }
 
 bool ContactTerm::admissible_pair(int i, int j) const {

@@ -177,6 +177,18 @@ class ContactTerm final : public EnergyTerm {
   void revert_iterate() override;
   void restart_increment() override;
   bool has_iterate_filter() const override { return true; }
+  /// The filter the last accepted state was solved under (its increment's start state's
+  /// positions and normals, and every unit pair admitted up to its convergence), which
+  /// update_state replaced by the one formed at that state: reals = the 3 n positions then
+  /// the 3 n normals (n Gauss points), integers = the selection (0 points, 1 elements) then
+  /// the admitted unit pairs (a, b) in admission order. Before any update_state, the
+  /// reference's.
+  TermHistory history() const override;
+  /// Takes that filter as the current one, its admissions kept through restart_increment
+  /// (as those of an accepted state), so that the state it was solved under is again in
+  /// balance. Throws ConfigError ("start.history") for a history of another size,
+  /// selection, or unit out of range.
+  void restore_history(const TermHistory& history) override;
 
   const ContactPotential& potential() const { return potential_; }
   bool self_contact() const { return self_contact_; }
@@ -244,6 +256,10 @@ class ContactTerm final : public EnergyTerm {
   std::vector<std::pair<int, int>> admitted_log_;  ///< unit pairs (a, b) in admission order
   std::size_t accepted_admissions_ = 0;            ///< of them, those of the accepted state
   std::size_t admitted_before_last_ = 0;           ///< admitted_log_ size before the last call
+  /// The filter update_state replaced last (see history()).
+  std::vector<Vec3> solved_positions_;
+  std::vector<Vec3> solved_normals_;
+  std::vector<std::pair<int, int>> solved_log_;
 
   /// A Verlet list: per Gauss point, every partner that passes the exclusions (rules 1-3,
   /// which depend on the reference only) within R_out + 2 skin at the positions `origin`.
