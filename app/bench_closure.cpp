@@ -276,9 +276,11 @@ std::vector<TermHistory> read_history(const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) throw std::runtime_error("cannot read " + path);
   bool ok = true;
+  // No count can exceed the file's bytes (a file of another kind must not allocate more).
+  const std::uint64_t bytes = std::filesystem::file_size(path);
   const auto count = [&]() {
     std::uint64_t n = 0;
-    ok = ok && std::fread(&n, 8, 1, file) == 1 && n < (std::uint64_t{1} << 32);
+    ok = ok && std::fread(&n, 8, 1, file) == 1 && n <= bytes;
     return ok ? n : 0;
   };
   std::vector<TermHistory> history(count());
