@@ -105,12 +105,11 @@ void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view
   }
 }
 
-}  // namespace
-
-void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenario,
-                       std::string_view scenario_text, const Mesh& mesh,
-                       const SimulationResult& result, const std::vector<InputFile>& inputs) {
-  const ResultLayout layout = make_result_layout(scenario, mesh, result);
+// write_result_hdf5 with the layout given (write_results builds it once for both files).
+void write_result_hdf5_in(const std::filesystem::path& file, const Scenario& scenario,
+                          std::string_view scenario_text, const Mesh& mesh,
+                          const SimulationResult& result, const std::vector<InputFile>& inputs,
+                          const ResultLayout& layout) {
   const std::filesystem::path temporary = temporary_path_for(file);
   try {
     Hdf5Writer h5(temporary);
@@ -128,14 +127,23 @@ void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenar
   commit_temporary(temporary, file);
 }
 
+}  // namespace
+
+void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenario,
+                       std::string_view scenario_text, const Mesh& mesh,
+                       const SimulationResult& result, const std::vector<InputFile>& inputs) {
+  write_result_hdf5_in(file, scenario, scenario_text, mesh, result, inputs,
+                       make_result_layout(scenario, mesh, result));
+}
+
 void write_results(const std::filesystem::path& directory, const Scenario& scenario,
                    std::string_view scenario_text, const Mesh& mesh,
                    const SimulationResult& result) {
   const std::vector<InputFile> inputs = input_files(scenario);
-  write_result_hdf5(directory / result_file_name, scenario, scenario_text, mesh, result, inputs);
-  write_text_atomically(
-      directory / xdmf_file_name,
-      make_xdmf(mesh, make_result_layout(scenario, mesh, result), result_file_name));
+  const ResultLayout layout = make_result_layout(scenario, mesh, result);
+  write_result_hdf5_in(directory / result_file_name, scenario, scenario_text, mesh, result, inputs,
+                       layout);
+  write_text_atomically(directory / xdmf_file_name, make_xdmf(mesh, layout, result_file_name));
   write_summary(directory / summary_file_name, scenario, mesh, result, inputs);
 }
 

@@ -276,7 +276,9 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
             rho = record.energy_change / record.predicted_change;
           }
           accepted = admissible && (record.energy_change < 0.0 || ratio <= 1.0);
-          const double moved = alpha * direction.lpNorm<Eigen::Infinity>();
+          // The step's largest move: the direction was scaled by kappa after `largest`.
+          const double moved =
+              alpha * (trust > 0.0 ? kappa * largest : direction.lpNorm<Eigen::Infinity>());
           if (!accepted || rho < 0.25)
             radius = std::max(min_radius_scale * options.step_trust_radius,
                               0.5 * std::min(radius, moved));
