@@ -10,7 +10,9 @@
 // CA); no leaflet passes through another or through itself (no pair of leaflet shells
 // crosses, fem/metrics/surface_intersections.hpp, and every interacting contact pair stays
 // apart); and the same valve written as .feb, .inp and .vtk and read back is in
-// equilibrium at that state with the same metrics within 1 %. The default valve on the CT
+// equilibrium at that state with the same metrics within 1 %. The prolapse restarted from
+// its closed state with the contact filter it was solved under is in balance there, and
+// with stiffer P2 chords closes in a few steps near the cold closure. The default valve on the CT
 // skeleton of shared/data (a measured annulus) closes to a converged equilibrium, and the
 // prolapse valve split into triangles closes as the quad one does. Slow: minutes.
 #include <gtest/gtest.h>
@@ -221,6 +223,34 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   EXPECT_LT(m.s1_p95_kpa, 2000.0);
 
   expect_round_trip(c);
+
+  // Warm starts (SimulationStart::history). From the closed state with the contact filter
+  // it was solved under, the valve is in balance: no step, the same metrics (with the
+  // filter formed anew it took 147 steps). With its P2 chords 20 % stiffer it closes again
+  // in a few steps, near where a cold closure of that valve ends (README "Closure
+  // benchmark": 4 steps, ROA 0.4825 against the cold 0.4810, CA 0.8653 against 0.8614).
+  SimulationStart start{x, c.scenario.steps.back().end_time, c.result.history};
+  const SimulationResult again = simulate(c.scenario, c.valve.mesh, {}, &start);
+  ASSERT_TRUE(again.converged) << again.message;
+  EXPECT_EQ(again.newton_iterations, 0);
+  EXPECT_NEAR(again.metrics.back().roa.area_cm2, m.roa.area_cm2, 1e-6);
+  EXPECT_NEAR(again.metrics.back().contact.area_cm2, m.contact.area_cm2, 1e-6);
+  Closure stiffer;
+  stiffer.scenario = parse_scenario(
+      "valve = \"builtin:prolapse\"\n[generator]\nprolapse_chord_stiffness = 0.036\n", "p2.toml");
+  stiffer.valve = load_valve(stiffer.scenario);
+  stiffer.scenario = complete_valve_scenario(stiffer.scenario, stiffer.valve);
+  ASSERT_EQ(stiffer.valve.mesh.node_count(), c.valve.mesh.node_count());
+  const SimulationResult warm = simulate(stiffer.scenario, stiffer.valve.mesh, {}, &start);
+  ASSERT_TRUE(warm.converged) << warm.message;
+  EXPECT_LT(warm.newton_iterations, 20);
+  const ClinicalMetrics& w = warm.metrics.back();
+  std::printf("prolapse, P2 chords +20 %% from the closed state: %d Newton, ROA %.4f, CA %.4f\n",
+              warm.newton_iterations, w.roa.area_cm2, w.contact.area_cm2);
+  EXPECT_LT(w.roa.area_cm2, m.roa.area_cm2);         // stiffer chords hold P2 lower
+  EXPECT_NEAR(w.roa.area_cm2, 0.481, 0.02 * 0.481);  // the cold closure's, within 2 %
+  EXPECT_NEAR(w.contact.area_cm2, 0.861, 0.02 * 0.861);
+  EXPECT_EQ(w.crossings.size(), 0u);
 }
 
 TEST(ValveClosureSlow, NormalValveCloses) {
