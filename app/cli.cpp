@@ -24,6 +24,9 @@ int run_cli(int argc, char** argv) {
   simulate_command->add_option("scenario", simulate.scenario, "Scenario file (TOML)")->required();
   simulate_command->add_option("-o,--out", simulate.output, "Output folder (created when missing)")
       ->required();
+  simulate_command->add_option("--start", simulate.start,
+                               "Warm start: an earlier run's result.h5 (or its folder) on the "
+                               "same mesh; the run goes on from its last state and contact pairs");
   bool quiet_flag = false, verbose_flag = false, json_flag = false;
   CLI::Option* quiet = simulate_command->add_flag("-q,--quiet", quiet_flag, "Print errors only");
   CLI::Option* verbose =

@@ -2,6 +2,7 @@
 #include "app/simulate_command.hpp"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -9,6 +10,8 @@
 #include "fem/core/check.hpp"
 #include "fem/io/atomic_file.hpp"
 #include "fem/io/mesh_reader.hpp"
+#include "fem/io/provenance.hpp"
+#include "fem/io/restart_reader.hpp"
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/simulation.hpp"
@@ -101,6 +104,18 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
                  std::to_string(mesh.springs.size()) + " springs",
              {{"mesh", mesh_name}, {"nodes", mesh.node_count()}});
   fem::validate_scenario(scenario, mesh);
+  std::optional<fem::SimulationStart> start;
+  std::vector<fem::InputFile> extra_inputs;
+  if (!options.start.empty()) {
+    std::error_code ignored;
+    const std::filesystem::path file = std::filesystem::is_directory(options.start, ignored)
+                                           ? options.start / fem::result_file_name
+                                           : options.start;
+    start = fem::read_restart(file, mesh.node_count());
+    extra_inputs.push_back(fem::hashed_input_file("start", file));
+    log.detail("warm start from " + file.string() + " at t = " + std::to_string(start->time),
+               {{"start", file.string()}, {"time", start->time}});
+  }
 
   *created = create_output_directory(options.output);
   fem::SimulationHooks hooks;
@@ -116,7 +131,8 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
     if (!attempt.accepted) line << " (" << attempt.newton.message << ")";
     log.detail(line.str(), {{"time", attempt.time}, {"accepted", attempt.accepted}});
   };
-  const fem::SimulationResult result = fem::simulate(scenario, mesh, hooks);
+  const fem::SimulationResult result =
+      fem::simulate(scenario, mesh, hooks, start ? &*start : nullptr);
   log.end_progress();
   for (const fem::StepReport& step : result.steps)
     log.detail("step " + step.name + ": " + (step.converged ? "converged" : "failed") + ", " +
@@ -125,7 +141,7 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
                    std::to_string(step.newton_iterations) + " Newton iterations" +
                    (step.message.empty() ? "" : ": " + step.message),
                {{"step", step.name}, {"converged", step.converged}});
-  fem::write_results(options.output, scenario, text, mesh, result);
+  fem::write_results(options.output, scenario, text, mesh, result, extra_inputs);
 
   std::ostringstream summary;
   summary.precision(3);

@@ -34,16 +34,19 @@ std::string utc_timestamp() {
   return buffer;
 }
 
+InputFile hashed_input_file(const std::string& role, const std::filesystem::path& path) {
+  InputFile file{role, path, "unreadable"};
+  try {
+    file.sha256 = file_sha256(path);
+  } catch (const InputError&) {
+  }
+  return file;
+}
+
 std::vector<InputFile> input_files(const Scenario& scenario) {
   std::vector<InputFile> files;
   const auto add = [&](const char* role, const std::filesystem::path& path) {
-    if (path.empty()) return;
-    InputFile file{role, path, "unreadable"};
-    try {
-      file.sha256 = file_sha256(path);
-    } catch (const InputError&) {
-    }
-    files.push_back(file);
+    if (!path.empty()) files.push_back(hashed_input_file(role, path));
   };
   std::error_code error;
   if (std::filesystem::is_regular_file(scenario.source, error)) add("scenario", scenario.source);

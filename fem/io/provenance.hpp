@@ -22,7 +22,7 @@ std::string utc_timestamp();
 
 /// One file a run read, and its fingerprint.
 struct InputFile {
-  std::string role;  ///< "scenario", "mesh", "landmarks", "annulus" or "papillary"
+  std::string role;  ///< "scenario", "mesh", "landmarks", "annulus", "papillary" or "start"
   std::filesystem::path path;
   std::string sha256;  ///< 64 hex digits; "unreadable" when the file cannot be read now
 };
@@ -32,5 +32,8 @@ struct InputFile {
 /// (those the scenario names), each hashed now (the results are written after the run, so
 /// a file changed in between shows a digest that differs from what was read).
 std::vector<InputFile> input_files(const Scenario& scenario);
+
+/// One input file with its digest now ("unreadable" when it cannot be read).
+InputFile hashed_input_file(const std::string& role, const std::filesystem::path& path);
 
 }  // namespace valveplan::fem

@@ -6,6 +6,9 @@
 namespace valveplan::fem {
 
 std::string result_paths::step(int k) { return "/steps/" + std::to_string(k); }
+std::string result_paths::restart_term(int k) {
+  return std::string(restart) + "/term_" + std::to_string(k);
+}
 
 const std::vector<double>& element_field_values(const ElementFields& fields, size_t index) {
   switch (index) {

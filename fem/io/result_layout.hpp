@@ -22,6 +22,10 @@ inline constexpr const char* quad_shells = "/mesh/quad_shells";          ///< M:
 inline constexpr const char* triangle_shells = "/mesh/triangle_shells";  ///< T
 /// Group of converged state k (0-based): "/steps/<k>".
 std::string step(int k);
+/// The terms' history of the last state, for a warm start (SimulationResult::history).
+inline constexpr const char* restart = "/restart";
+/// Group of term k's history (0-based, the model's term order): "/restart/term_<k>".
+std::string restart_term(int k);
 }  // namespace result_paths
 
 /// Names of the per-element fields, stored as <step>/quads/<name> and <step>/triangles/<name>.

@@ -89,6 +89,21 @@ void write_states(Hdf5Writer& h5, const Mesh& mesh, const SimulationResult& resu
   }
 }
 
+// The terms' history of the last state (SimulationResult::history), when the run converged.
+void write_restart(Hdf5Writer& h5, const SimulationResult& result, const ResultLayout& layout) {
+  if (!result.converged || result.history.empty() || layout.state_count == 0) return;
+  h5.create_group(result_paths::restart);
+  h5.set_attribute(result_paths::restart, "state", static_cast<long long>(layout.state_count - 1));
+  h5.set_attribute(result_paths::restart, "terms", static_cast<long long>(result.history.size()));
+  for (int k = 0; k < static_cast<int>(result.history.size()); ++k) {
+    const TermHistory& term = result.history[k];
+    const std::string group = result_paths::restart_term(k);
+    h5.create_group(group);
+    h5.write_doubles(group + "/reals", term.reals.data(), term.reals.size(), 0);
+    h5.write_integers(group + "/integers", term.integers.data(), term.integers.size(), 0);
+  }
+}
+
 void write_provenance(Hdf5Writer& h5, const Scenario& scenario, std::string_view scenario_text,
                       const std::vector<InputFile>& inputs) {
   h5.create_group("/provenance");
@@ -117,6 +132,7 @@ void write_result_hdf5_in(const std::filesystem::path& file, const Scenario& sce
     h5.set_attribute("/", "version", program_version());
     write_mesh(h5, mesh, layout);
     write_states(h5, mesh, result, layout);
+    write_restart(h5, result, layout);
     write_provenance(h5, scenario, scenario_text, inputs);
     h5.close();
   } catch (...) {
@@ -137,9 +153,10 @@ void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenar
 }
 
 void write_results(const std::filesystem::path& directory, const Scenario& scenario,
-                   std::string_view scenario_text, const Mesh& mesh,
-                   const SimulationResult& result) {
-  const std::vector<InputFile> inputs = input_files(scenario);
+                   std::string_view scenario_text, const Mesh& mesh, const SimulationResult& result,
+                   const std::vector<InputFile>& extra_inputs) {
+  std::vector<InputFile> inputs = input_files(scenario);
+  inputs.insert(inputs.end(), extra_inputs.begin(), extra_inputs.end());
   const ResultLayout layout = make_result_layout(scenario, mesh, result);
   write_result_hdf5_in(directory / result_file_name, scenario, scenario_text, mesh, result, inputs,
                        layout);

@@ -33,6 +33,11 @@ inline constexpr const char* summary_file_name = "summary.json";
 ///    element in leaflet contact), quads/contact_pressure_kpa M [kPa], and the same under
 ///    triangles/ (T) — the field
 ///    datasets only when the simulation returned fields for that state;
+///  - /restart, when the run converged: attributes state (the index k of the last state)
+///    and terms (the model's term count), and per term i /restart/term_<i>/reals and
+///    /restart/term_<i>/integers (1-D): the terms' history at that state
+///    (SimulationResult::history), which read_restart (restart_reader.hpp) gives back for a
+///    warm start from /steps/<k>;
 ///  - /provenance: string dataset scenario (the TOML text), attributes version,
 ///    git_hash, created (UTC), scenario_path, mesh_path, and per file of `inputs`
 ///    (input_files(scenario), provenance.hpp) <role>_sha256 (and <role>_path for those
@@ -44,9 +49,10 @@ void write_result_hdf5(const std::filesystem::path& file, const Scenario& scenar
 
 /// Writes result.h5, then result.xdmf, then summary.json into `directory` (which must
 /// exist), each atomically; summary.json last, so its presence means a complete set. The
-/// input files are hashed once, for both result.h5 and summary.json.
+/// input files (input_files(scenario), then `extra_inputs`, e.g. the result file a warm
+/// start was read from) are hashed once, for both result.h5 and summary.json.
 void write_results(const std::filesystem::path& directory, const Scenario& scenario,
-                   std::string_view scenario_text, const Mesh& mesh,
-                   const SimulationResult& result);
+                   std::string_view scenario_text, const Mesh& mesh, const SimulationResult& result,
+                   const std::vector<InputFile>& extra_inputs = {});
 
 }  // namespace valveplan::fem

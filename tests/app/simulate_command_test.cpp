@@ -339,6 +339,66 @@ TEST_F(ProgramTest, UnconvergedRunWritesFailedResultsAndExitsOne) {
   EXPECT_TRUE(std::filesystem::exists(output_ / "result.xdmf"));
 }
 
+// `--start`: the earlier run's last state and contact filter (fem/io/restart_reader.hpp).
+TEST_F(ProgramTest, AWarmStartGoesOnFromAnEarlierResult) {
+  write("plate.inp", std::string(plate_nodes) + plate_elements);
+  const std::filesystem::path pressed =
+      scenario("[[boundary]]\nnode_set = \"edge\"\n[pressure]\nvalue_kpa = 10\n");
+  const ProgramRun cold = simulate(pressed);
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  const auto summary_in = [](const std::filesystem::path& folder) {
+    return nlohmann::json::parse(std::ifstream(folder / "summary.json"));
+  };
+  ASSERT_GT(summary_in(output_)["newton_iterations"].get<int>(), 0);
+
+  // From the folder or the file: in balance at once, the start recorded among the inputs.
+  for (const std::filesystem::path& start : {output_, output_ / "result.h5"}) {
+    const std::filesystem::path again = folder_ / "again";
+    const ProgramRun warm = run("simulate " + pressed.string() + " --out " + again.string() +
+                                " --start " + start.string());
+    ASSERT_EQ(warm.exit_code, 0) << warm.err;
+    const nlohmann::json summary = summary_in(again);
+    EXPECT_EQ(summary["status"], "converged");
+    EXPECT_EQ(summary["newton_iterations"].get<int>(), 0);
+    bool recorded = false;
+    for (const nlohmann::json& input : summary["inputs"])
+      recorded = recorded ||
+                 (input["role"] == "start" && input["path"] == (output_ / "result.h5").string() &&
+                  input["sha256"].get<std::string>().size() == 64);
+    EXPECT_TRUE(recorded) << summary["inputs"].dump();
+    std::filesystem::remove_all(again);
+  }
+  // A harder press goes on from there.
+  const std::filesystem::path harder = write(
+      "harder.toml",
+      "mesh = \"plate.inp\"\n[[boundary]]\nnode_set = \"edge\"\n[pressure]\nvalue_kpa = 12\n");
+  const ProgramRun more = run("simulate " + harder.string() + " --out " +
+                              (folder_ / "harder").string() + " --start " + output_.string());
+  ASSERT_EQ(more.exit_code, 0) << more.err;
+  EXPECT_GT(summary_in(folder_ / "harder")["newton_iterations"].get<int>(), 0);
+
+  // Refused before anything is written: no result there, another mesh, a failed run.
+  const auto refused = [&](const std::filesystem::path& scenario_file,
+                           const std::filesystem::path& start, const std::string& fragment) {
+    const std::filesystem::path out = folder_ / "refused";
+    const ProgramRun bad = run("simulate " + scenario_file.string() + " --out " + out.string() +
+                               " --start " + start.string());
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+    EXPECT_NE(bad.err.find(fragment), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  };
+  refused(pressed, folder_, "cannot be opened");
+  const std::filesystem::path inflation =
+      std::filesystem::path(VALVEPLAN_SOURCE_DIR) / "examples" / "inflation" / "inflation.toml";
+  refused(inflation, output_, "nodes; the scenario's mesh has");
+  const ProgramRun failed =
+      simulate(scenario("[[boundary]]\nnode_set = \"edge\"\n[pressure]\nvalue_kpa = 100\n[solver]\n"
+                        "max_iterations = 1\n[[step]]\ninitial_increment = 1\nmin_increment = 1\n"
+                        "max_increment = 1\n"));
+  ASSERT_EQ(failed.exit_code, 1) << failed.err;
+  refused(pressed, output_, "has no warm start");
+}
+
 TEST_F(ProgramTest, QuietRunPrintsNothing) {
   write("plate.inp", std::string(plate_nodes) + plate_elements);
   const ProgramRun result =

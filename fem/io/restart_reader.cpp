@@ -1,0 +1,123 @@
+// Warm starts read from result files (see the header).
+#include "fem/io/restart_reader.hpp"
+
+#include <hdf5.h>
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "fem/core/check.hpp"
+#include "fem/io/result_layout.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+// An HDF5 identifier closed on scope exit.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+class RestartFile {
+ public:
+  explicit RestartFile(const std::filesystem::path& file)
+      : name_(file.string()), file_(open(file), H5Fclose) {
+    if (!file_.valid()) fail("cannot be opened as an HDF5 result file");
+  }
+  [[noreturn]] void fail(const std::string& why) const { throw InputError(name_, 0, why); }
+
+  // Whether the object at absolute path `path` exists (each link along it checked).
+  bool has(const std::string& path) const {
+    for (std::size_t at = path.find('/', 1); at != std::string::npos; at = path.find('/', at + 1))
+      if (H5Lexists(file_.get(), path.substr(0, at).c_str(), H5P_DEFAULT) <= 0) return false;
+    return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
+  }
+  // The integer (or real) attribute `name` of the object at `path`.
+  template <class T>
+  T attribute(const std::string& path, const std::string& name) const {
+    if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
+      fail("has no attribute " + name + " on " + path);
+    Handle attribute(
+        H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
+    T value{};
+    const hid_t type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG;
+    if (!attribute.valid() || H5Aread(attribute.get(), type, &value) < 0)
+      fail("attribute " + name + " of " + path + " cannot be read");
+    return value;
+  }
+  // The dataset at `path`, whole, as T (double or int), with its dimensions in *dims.
+  template <class T>
+  std::vector<T> dataset(const std::string& path, std::vector<hsize_t>* dims) const {
+    if (!has(path)) fail("has no dataset " + path);
+    Handle set(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.valid()) fail("dataset " + path + " cannot be opened");
+    Handle space(H5Dget_space(set.get()), H5Sclose);
+    const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+    if (rank < 1) fail("dataset " + path + " has no dimensions");
+    dims->assign(rank, 0);
+    H5Sget_simple_extent_dims(space.get(), dims->data(), nullptr);
+    hsize_t count = 1;
+    for (const hsize_t d : *dims) count *= d;
+    std::vector<T> values(count);
+    const hid_t type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT;
+    if (count > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+      fail("dataset " + path + " cannot be read");
+    return values;
+  }
+
+ private:
+  static hid_t open(const std::filesystem::path& file) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error)) return -1;
+    hid_t id = -1;
+    H5E_BEGIN_TRY { id = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); }
+    H5E_END_TRY;
+    return id;
+  }
+  std::string name_;
+  Handle file_;
+};
+
+}  // namespace
+
+SimulationStart read_restart(const std::filesystem::path& file, int node_count) {
+  const RestartFile h5(file);
+  if (!h5.has(result_paths::restart))
+    h5.fail("has no warm start (" + std::string(result_paths::restart) +
+            "): written by a run that did not converge, or by an older ValvePlan");
+  const long long state = h5.attribute<long long>(result_paths::restart, "state");
+  const long long terms = h5.attribute<long long>(result_paths::restart, "terms");
+  if (state < 0 || terms < 0) h5.fail("has a malformed " + std::string(result_paths::restart));
+  const std::string step = result_paths::step(static_cast<int>(state));
+  SimulationStart start;
+  start.time = h5.attribute<double>(step, "time");
+  std::vector<hsize_t> dims;
+  const std::vector<double> positions = h5.dataset<double>(step + "/positions", &dims);
+  if (dims.size() != 2 || dims[1] != 3) h5.fail(step + "/positions is not a list of 3D positions");
+  if (dims[0] != static_cast<hsize_t>(node_count))
+    h5.fail("holds a state of " + std::to_string(dims[0]) + " nodes; the scenario's mesh has " +
+            std::to_string(node_count));
+  start.positions = Eigen::Map<const VectorXd>(positions.data(), positions.size());
+  start.history.resize(terms);
+  for (long long k = 0; k < terms; ++k) {
+    const std::string group = result_paths::restart_term(static_cast<int>(k));
+    start.history[k].reals = h5.dataset<double>(group + "/reals", &dims);
+    start.history[k].integers = h5.dataset<int>(group + "/integers", &dims);
+  }
+  return start;
+}
+
+}  // namespace valveplan::fem

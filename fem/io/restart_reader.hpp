@@ -1,0 +1,23 @@
+// Reading back a warm start from a result file (result.h5, result_writer.hpp): the last
+// converged state's positions and pseudo-time, and the terms' history written with it
+// (/restart), as the SimulationStart of a later run (simulation.hpp). A run started so
+// restores the contact pair filter that state was solved under: from the same scenario it
+// is in balance there (no Newton step), and a changed one (other chord stiffness, another
+// pressure) starts from the old equilibrium (README "Closure benchmark": 3-5 steps for
+// the prolapse with its P2 chords 5-50 % stiffer, against 260-290 for a cold closure).
+#pragma once
+
+#include <filesystem>
+
+#include "fem/solver/simulation.hpp"
+
+namespace valveplan::fem {
+
+/// The start in `file` (a result.h5): positions of /steps/<k> (k = /restart's attribute
+/// state) as a full DOF vector, its attribute time, and the history of /restart. Throws
+/// InputError(file, 0, ...) when the file cannot be read as a result file, has no /restart
+/// (a run that did not converge, or one written before 2026-12-24), or holds a state of
+/// another size than `node_count` nodes (naming both counts).
+SimulationStart read_restart(const std::filesystem::path& file, int node_count);
+
+}  // namespace valveplan::fem
