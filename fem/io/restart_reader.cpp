@@ -100,7 +100,9 @@ SimulationStart read_restart(const std::filesystem::path& file, int node_count) 
             "): written by a run that did not converge, or by an older ValvePlan");
   const long long state = h5.attribute<long long>(result_paths::restart, "state");
   const long long terms = h5.attribute<long long>(result_paths::restart, "terms");
-  if (state < 0 || terms < 0) h5.fail("has a malformed " + std::string(result_paths::restart));
+  constexpr long long most_terms = 1000;  // a model has a few dozen at most
+  if (state < 0 || terms < 0 || terms > most_terms)
+    h5.fail("has a malformed " + std::string(result_paths::restart));
   const std::string step = result_paths::step(static_cast<int>(state));
   SimulationStart start;
   start.time = h5.attribute<double>(step, "time");

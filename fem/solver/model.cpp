@@ -116,9 +116,11 @@ std::vector<TermHistory> Model::history() const {
 
 void Model::restore_history(const std::vector<TermHistory>& history) {
   if (history.size() != terms_.size())
-    throw ConfigError("start.history", "has " + std::to_string(history.size()) +
-                                           " terms' histories; the model has " +
-                                           std::to_string(terms_.size()) + " terms");
+    throw ConfigError("start.history",
+                      "the start was solved with " + std::to_string(history.size()) +
+                          " energy terms and this model has " + std::to_string(terms_.size()) +
+                          ": a warm start needs the same terms (contact, barrier, springs, "
+                          "loads)");
   for (std::size_t k = 0; k < terms_.size(); ++k) terms_[k].term->restore_history(history[k]);
 }
 
