@@ -5,31 +5,13 @@
 #include <vector>
 
 #include "fem/io/atomic_file.hpp"
+#include "fem/io/hdf5_handle.hpp"
 
 namespace valveplan::fem {
 namespace {
 
-/// Closes an HDF5 id with its matching close function at scope exit.
-class ScopedId {
- public:
-  ScopedId(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~ScopedId() {
-    if (id_ >= 0) close_(id_);
-  }
-  ScopedId(ScopedId&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
-  ScopedId(const ScopedId&) = delete;
-  ScopedId& operator=(const ScopedId&) = delete;
-  ScopedId& operator=(ScopedId&&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-ScopedId string_type(size_t length) {
-  ScopedId type(H5Tcopy(H5T_C_S1), H5Tclose);
+Hdf5Handle string_type(size_t length) {
+  Hdf5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   if (type.valid()) {
     H5Tset_size(type.get(), std::max<size_t>(length, 1));
     H5Tset_cset(type.get(), H5T_CSET_UTF8);
@@ -60,18 +42,19 @@ void Hdf5Writer::fail(const std::string& what) const {
 }
 
 void Hdf5Writer::create_group(const std::string& path) {
-  ScopedId group(H5Gcreate2(file_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Hdf5Handle group(H5Gcreate2(file_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   H5Gclose);
   if (!group.valid()) fail("group " + path);
 }
 
 void Hdf5Writer::write_array(const std::string& path, hid_t memory_type, hid_t file_type,
                              const void* data, hsize_t rows, hsize_t columns) {
   const std::array<hsize_t, 2> dims{rows, columns};
-  ScopedId space(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), H5Sclose);
+  Hdf5Handle space(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), H5Sclose);
   if (!space.valid()) fail("dataspace of " + path);
-  ScopedId dataset(H5Dcreate2(file_, path.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                              H5P_DEFAULT),
-                   H5Dclose);
+  Hdf5Handle dataset(H5Dcreate2(file_, path.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Dclose);
   if (!dataset.valid()) fail("dataset " + path);
   if (rows > 0 && H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail("data of " + path);
@@ -88,11 +71,11 @@ void Hdf5Writer::write_integers(const std::string& path, const int* data, hsize_
 }
 
 void Hdf5Writer::write_string(const std::string& path, std::string_view text) {
-  ScopedId type = string_type(text.size());
-  ScopedId space(H5Screate(H5S_SCALAR), H5Sclose);
-  ScopedId dataset(H5Dcreate2(file_, path.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT),
-                   H5Dclose);
+  Hdf5Handle type = string_type(text.size());
+  Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hdf5Handle dataset(H5Dcreate2(file_, path.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Dclose);
   if (!dataset.valid()) fail("string dataset " + path);
   std::vector<char> buffer(std::max<size_t>(text.size(), 1), '\0');
   std::copy(text.begin(), text.end(), buffer.begin());
@@ -102,10 +85,10 @@ void Hdf5Writer::write_string(const std::string& path, std::string_view text) {
 
 void Hdf5Writer::write_attribute(const std::string& path, const std::string& name, hid_t type,
                                  const void* value) {
-  ScopedId object(H5Oopen(file_, path.c_str(), H5P_DEFAULT), H5Oclose);
+  Hdf5Handle object(H5Oopen(file_, path.c_str(), H5P_DEFAULT), H5Oclose);
   if (!object.valid()) fail("object " + path);
-  ScopedId space(H5Screate(H5S_SCALAR), H5Sclose);
-  ScopedId attribute(
+  Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hdf5Handle attribute(
       H5Acreate2(object.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
       H5Aclose);
   if (!attribute.valid() || H5Awrite(attribute.get(), type, value) < 0)
@@ -114,7 +97,7 @@ void Hdf5Writer::write_attribute(const std::string& path, const std::string& nam
 
 void Hdf5Writer::set_attribute(const std::string& path, const std::string& name,
                                std::string_view value) {
-  ScopedId type = string_type(value.size());
+  Hdf5Handle type = string_type(value.size());
   std::vector<char> buffer(std::max<size_t>(value.size(), 1), '\0');
   std::copy(value.begin(), value.end(), buffer.begin());
   write_attribute(path, name, type.get(), buffer.data());

@@ -8,27 +8,11 @@
 #include <vector>
 
 #include "fem/core/check.hpp"
+#include "fem/io/hdf5_handle.hpp"
 #include "fem/io/result_layout.hpp"
 
 namespace valveplan::fem {
 namespace {
-
-// An HDF5 identifier closed on scope exit.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
 
 class RestartFile {
  public:
@@ -49,7 +33,7 @@ class RestartFile {
   T attribute(const std::string& path, const std::string& name) const {
     if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
       fail("has no attribute " + name + " on " + path);
-    Handle attribute(
+    Hdf5Handle attribute(
         H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
         H5Aclose);
     T value{};
@@ -62,9 +46,9 @@ class RestartFile {
   template <class T>
   std::vector<T> dataset(const std::string& path, std::vector<hsize_t>* dims) const {
     if (!has(path)) fail("has no dataset " + path);
-    Handle set(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+    Hdf5Handle set(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
     if (!set.valid()) fail("dataset " + path + " cannot be opened");
-    Handle space(H5Dget_space(set.get()), H5Sclose);
+    Hdf5Handle space(H5Dget_space(set.get()), H5Sclose);
     const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
     if (rank < 1) fail("dataset " + path + " has no dimensions");
     dims->assign(rank, 0);
@@ -88,7 +72,7 @@ class RestartFile {
     return id;
   }
   std::string name_;
-  Handle file_;
+  Hdf5Handle file_;
 };
 
 }  // namespace
