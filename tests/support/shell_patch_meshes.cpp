@@ -237,4 +237,23 @@ fem::VectorXd perturbed(const fem::VectorXd& x, double amplitude, std::mt19937& 
   return y;
 }
 
+TwoSheets::TwoSheets(int cells, double length, bool triangles) {
+  const double h = length / cells;
+  const fem::Vec3 u(h, 0.0, 0.0), v(0.0, h, 0.0);
+  lower = append_sheet(&mesh, fem::Vec3(-0.5 * length, -0.5 * length, 0.0), u, v, cells, cells,
+                       triangles);
+  upper_first_node = mesh.node_count();
+  upper = append_sheet(&mesh, fem::Vec3(-0.5 * length, -0.5 * length, 5.0), u, v, cells, cells,
+                       triangles);
+}
+
+fem::VectorXd TwoSheets::state(double gap, const fem::Vec3& shift) const {
+  fem::VectorXd x = mesh.reference_positions();
+  for (int node = upper_first_node; node < mesh.node_count(); ++node) {
+    x[3 * node + 2] = gap;
+    x.segment<3>(3 * node) += shift;
+  }
+  return x;
+}
+
 }  // namespace valveplan::test

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <random>
+#include <vector>
 
 #include "fem/core/mesh.hpp"
 
@@ -74,5 +75,18 @@ HairpinStrip hairpin_strip(double arm, double radius, double width, int arm_cell
 
 /// x plus independent uniform noise in [-amplitude, amplitude] [mm] on every DOF.
 fem::VectorXd perturbed(const fem::VectorXd& x, double amplitude, std::mt19937& rng);
+
+/// Two parallel square sheets of cells x cells quads (or triangles) of side `length`
+/// [mm], centred on the z axis, built 5 mm apart (the reference-distance rule of the
+/// contact then admits every pair of their points, and every pair faces there).
+struct TwoSheets {
+  fem::Mesh mesh;
+  std::vector<int> lower, upper;  ///< shell indices of the sheets
+  int upper_first_node = 0;
+
+  TwoSheets(int cells, double length, bool triangles);
+  /// Lower sheet at z = 0, upper sheet at z = gap, shifted in-plane by `shift`.
+  fem::VectorXd state(double gap, const fem::Vec3& shift = fem::Vec3::Zero()) const;
+};
 
 }  // namespace valveplan::test

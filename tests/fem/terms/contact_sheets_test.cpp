@@ -16,31 +16,7 @@
 namespace valveplan::fem {
 namespace {
 
-/// Two sheets built 5 mm apart (the reference-distance rule then admits every pair).
-struct TwoSheets {
-  Mesh mesh;
-  std::vector<int> lower, upper;
-  int upper_first_node = 0;
-
-  TwoSheets(int cells, double length, bool triangles) {
-    const double h = length / cells;
-    const Vec3 u(h, 0.0, 0.0), v(0.0, h, 0.0);
-    lower = test::append_sheet(&mesh, Vec3(-0.5 * length, -0.5 * length, 0.0), u, v, cells, cells,
-                               triangles);
-    upper_first_node = mesh.node_count();
-    upper = test::append_sheet(&mesh, Vec3(-0.5 * length, -0.5 * length, 5.0), u, v, cells, cells,
-                               triangles);
-  }
-  /// Lower sheet at z = 0, upper sheet at z = gap, shifted in-plane by `shift`.
-  VectorXd state(double gap, const Vec3& shift = Vec3::Zero()) const {
-    VectorXd x = mesh.reference_positions();
-    for (int node = upper_first_node; node < mesh.node_count(); ++node) {
-      x[3 * node + 2] = gap;
-      x.segment<3>(3 * node) += shift;
-    }
-    return x;
-  }
-};
+using test::TwoSheets;
 
 struct CentralTraction {
   double mean = 0.0;           ///< mean z-traction of upper-sheet Gauss points [MPa]

@@ -16,26 +16,7 @@ namespace {
 
 // Two 3 x 3 mm sheets of 0.5 mm quads, built 5 mm apart: at the reference every pair of
 // their Gauss points faces (|d^.n| >= 5 / sqrt(5^2 + 18) > 0.6).
-struct TwoSheets {
-  Mesh mesh;
-  std::vector<int> lower, upper;
-  int upper_first_node = 0;
-  TwoSheets() {
-    const Vec3 u(0.5, 0.0, 0.0), v(0.0, 0.5, 0.0);
-    lower = test::append_sheet(&mesh, Vec3(-1.5, -1.5, 0.0), u, v, 6, 6);
-    upper_first_node = mesh.node_count();
-    upper = test::append_sheet(&mesh, Vec3(-1.5, -1.5, 5.0), u, v, 6, 6);
-  }
-  // The upper sheet at height `gap`, slid by `slide` along x.
-  VectorXd state(double gap, double slide) const {
-    VectorXd x = mesh.reference_positions();
-    for (int node = upper_first_node; node < mesh.node_count(); ++node) {
-      x[3 * node] += slide;
-      x[3 * node + 2] = gap;
-    }
-    return x;
-  }
-};
+test::TwoSheets two_sheets() { return test::TwoSheets(6, 3.0, false); }
 
 double energy(const ContactTerm& term, const VectorXd& x, VectorXd* gradient) {
   *gradient = VectorXd::Zero(x.size());
@@ -43,11 +24,11 @@ double energy(const ContactTerm& term, const VectorXd& x, VectorXd* gradient) {
 }
 
 TEST(ContactHistory, ARestoredFilterGivesTheEnergyTheStateWasSolvedUnder) {
-  const TwoSheets sheets;
+  const test::TwoSheets sheets = two_sheets();
   ContactTerm solved(sheets.mesh, {sheets.lower, sheets.upper}, false, ContactParameters{});
   // 0.2 mm apart and slid 0.3 mm: pairs offset by 0.27-0.46 mm in the plane are within
   // R_out (0.5) but oblique (|d^.n| < 0.6) there. They faced at the reference.
-  const VectorXd x = sheets.state(0.2, 0.3);
+  const VectorXd x = sheets.state(0.2, Vec3(0.3, 0.0, 0.0));
   VectorXd gradient_before, gradient_after, gradient;
   const double before = energy(solved, x, &gradient_before);  // under the reference filter
   const TermHistory reference = solved.history();
@@ -75,19 +56,19 @@ TEST(ContactHistory, ARestoredFilterGivesTheEnergyTheStateWasSolvedUnder) {
 }
 
 TEST(ContactHistory, AdmissionsAtIteratesAreCarriedAndHistoriesThatDoNotFitAreRefused) {
-  const TwoSheets sheets;
+  const test::TwoSheets sheets = two_sheets();
   ContactParameters elements;
   elements.selection = ContactPairSelection::elements;
   ContactTerm solved(sheets.mesh, {sheets.lower, sheets.upper}, false, elements);
   // Accepted far apart and slid beyond facing, then an iterate close and aligned admits.
-  const VectorXd far = sheets.state(5.0, 4.0), close = sheets.state(0.2, 0.0);
+  const VectorXd far = sheets.state(5.0, Vec3(4.0, 0.0, 0.0)), close = sheets.state(0.2);
   solved.update_state(far);
   VectorXd gradient;
   EXPECT_EQ(energy(solved, close, &gradient), 0.0);  // no pair passes the filter of `far`
   ASSERT_TRUE(solved.update_iterate(close));
   const double admitted = energy(solved, close, &gradient);
   ASSERT_GT(admitted, 0.0);
-  solved.update_state(sheets.state(5.0, 4.0));
+  solved.update_state(sheets.state(5.0, Vec3(4.0, 0.0, 0.0)));
   const TermHistory history = solved.history();
   EXPECT_EQ(history.integers.front(), 1);
   EXPECT_GT(history.integers.size(), 1u);  // the admitted element pairs
