@@ -72,6 +72,8 @@
 namespace {
 
 using namespace valveplan::fem;
+using valveplan::app::benchmark_integer;
+using valveplan::app::benchmark_number;
 using valveplan::app::print_linear_algebra;
 using valveplan::app::print_time_shares;
 
@@ -420,8 +422,7 @@ std::optional<SimulationStart> close_coarse_levels(const Scenario& written,
   return start_on(valve, completed);
 }
 
-int main(int argc, char** argv) {
-  valveplan::app::apply_process_settings();
+int run_benchmark(int argc, char** argv) {
   std::string valve_name = "builtin:prolapse";
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
   int rounds = -1, log_every = 50, samples = 1, held_factor = -1;
@@ -453,25 +454,25 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--valve") valve_name = value;
-    if (key == "--mesh-size") mesh_size = std::stod(value);
+    if (key == "--mesh-size") mesh_size = benchmark_number(key, value);
     if (key == "--valve" || key == "--mesh-size" || key == "--set") valve_or_mesh_given = true;
     if (key == "--scenario") scenario_file = value;
     if (key == "--trace-steps") trace_file = value;
-    if (key == "--damping") damping = std::stod(value);
-    if (key == "--increment") increment = std::stod(value);
-    if (key == "--rounds") rounds = std::stoi(value);
+    if (key == "--damping") damping = benchmark_number(key, value);
+    if (key == "--increment") increment = benchmark_number(key, value);
+    if (key == "--rounds") rounds = benchmark_integer(key, value);
     if (key == "--log") log = value == "on";
-    if (key == "--log-every") log_every = std::max(1, std::stoi(value));
+    if (key == "--log-every") log_every = std::max(1, benchmark_integer(key, value));
     if (key == "--out") out = value;
-    if (key == "--samples") samples = std::max(1, std::stoi(value));
+    if (key == "--samples") samples = std::max(1, benchmark_integer(key, value));
     if (key == "--set") settings += value + "\n";
     if (key == "--save-state") save_state = value;
     if (key == "--load-state") load_state = value;
     if (key == "--roa-variants") roa_variants = value == "on";
     if (key == "--fold-map") fold_map = value == "on";
     if (key == "--pairs") pairs = value;
-    if (key == "--held-factor") held_factor = std::stoi(value);
-    if (key == "--coarse") coarse_sizes.push_back(std::stod(value));
+    if (key == "--held-factor") held_factor = benchmark_integer(key, value);
+    if (key == "--coarse") coarse_sizes.push_back(benchmark_number(key, value));
     if (key == "--start-state") start_state = value;
     if (key == "--start-history") start_history = value == "on";
   }
@@ -698,4 +699,16 @@ int main(int argc, char** argv) {
     print_spread("S1 p95 kPa", column([](const Sample& s) { return s.s1; }), "%.1f");
   }
   return converged ? 0 : 1;
+}
+
+// An unreadable or foreign state file, or a value that is not a number, ends the benchmark
+// with its reason (exit 2) instead of an uncaught exception.
+int main(int argc, char** argv) {
+  valveplan::app::apply_process_settings();
+  try {
+    return run_benchmark(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "valveplan-bench-closure: %s\n", error.what());
+    return 2;
+  }
 }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -84,15 +85,14 @@ std::vector<int> parse_list(const std::string& text) {
   std::vector<int> values;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ',')) values.push_back(std::stoi(item));
+  while (std::getline(in, item, ','))
+    values.push_back(valveplan::app::benchmark_integer("--divisions", item));
   return values;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // As the valveplan program (app/process_settings.hpp).
-  valveplan::app::apply_process_settings();
+int run_benchmark(int argc, char** argv) {
   std::vector<int> divisions{10, 20, 41};  // 1,200 / 4,800 / 20,172 quads
   std::vector<ElementShape> shapes{ElementShape::quad};
   double damping = 0.0, increment = 1.0;
@@ -106,9 +106,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--divisions") divisions = parse_list(value);
-    if (key == "--damping") damping = std::stod(value);
+    if (key == "--damping") damping = valveplan::app::benchmark_number(key, value);
     if (key == "--contact") contact = value == "on";
-    if (key == "--increment") increment = std::stod(value);
+    if (key == "--increment") increment = valveplan::app::benchmark_number(key, value);
     if (key == "--shape")
       shapes = {value == "triangle" ? ElementShape::triangle : ElementShape::quad};
   }
@@ -119,4 +119,16 @@ int main(int argc, char** argv) {
   for (ElementShape shape : shapes)
     for (int d : divisions) run(d, shape, damping, increment, contact);
   return 0;
+}
+
+// A value that is not a number ends the benchmark with its reason (exit 2).
+int main(int argc, char** argv) {
+  // As the valveplan program (app/process_settings.hpp).
+  valveplan::app::apply_process_settings();
+  try {
+    return run_benchmark(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "valveplan-bench-inflation: %s\n", error.what());
+    return 2;
+  }
 }

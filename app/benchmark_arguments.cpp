@@ -2,7 +2,9 @@
 #include "app/benchmark_arguments.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace valveplan::app {
 
@@ -25,6 +27,26 @@ std::optional<int> check_benchmark_arguments(int argc, const char* const* argv,
     ++i;  // its value
   }
   return std::nullopt;
+}
+
+double benchmark_number(const std::string& key, const std::string& value) {
+  std::size_t used = 0;
+  double number = 0.0;
+  try {
+    number = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;  // not a number, or out of range
+  }
+  if (used == 0 || used != value.size())
+    throw std::runtime_error(key + " takes a number, not \"" + value + "\"");
+  return number;
+}
+
+int benchmark_integer(const std::string& key, const std::string& value) {
+  const double number = benchmark_number(key, value);
+  if (number != std::floor(number) || std::abs(number) > 1e9)
+    throw std::runtime_error(key + " takes an integer, not \"" + value + "\"");
+  return static_cast<int>(number);
 }
 
 }  // namespace valveplan::app

@@ -17,4 +17,10 @@ std::optional<int> check_benchmark_arguments(int argc, const char* const* argv,
                                              const std::vector<std::string>& known,
                                              const std::string& program, const std::string& usage);
 
+/// The value of option `key` as a number (the whole of `value`, as std::stod reads it).
+/// Throws std::runtime_error naming the option and the value otherwise.
+double benchmark_number(const std::string& key, const std::string& value);
+/// The same for an integer option (a whole number within +-1e9).
+int benchmark_integer(const std::string& key, const std::string& value);
+
 }  // namespace valveplan::app
