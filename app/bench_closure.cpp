@@ -253,8 +253,8 @@ VectorXd read_state(const std::string& path, int node_count) {
 }
 
 /// The terms' history of a closed state (SimulationResult::history) to `path`: per term the
-/// counts of reals and integers (uint64), then the reals (doubles) and integers (int32), in
-/// native byte order, after the term count (uint64).
+/// counts of reals, integers and name characters (uint64), then the reals (doubles), the
+/// integers (int32) and the term's name, in native byte order, after the term count (uint64).
 void write_history(const std::string& path, const std::vector<TermHistory>& history) {
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) throw std::runtime_error("cannot write " + path);
@@ -264,10 +264,12 @@ void write_history(const std::string& path, const std::vector<TermHistory>& hist
   for (const TermHistory& term : history) {
     put_count(term.reals.size());
     put_count(term.integers.size());
+    put_count(term.term.size());
     ok = ok && std::fwrite(term.reals.data(), sizeof(double), term.reals.size(), file) ==
                    term.reals.size();
     ok = ok && std::fwrite(term.integers.data(), sizeof(int), term.integers.size(), file) ==
                    term.integers.size();
+    ok = ok && std::fwrite(term.term.data(), 1, term.term.size(), file) == term.term.size();
   }
   ok = std::fclose(file) == 0 && ok;
   if (!ok) throw std::runtime_error("short write " + path);
@@ -289,10 +291,12 @@ std::vector<TermHistory> read_history(const std::string& path) {
   for (TermHistory& term : history) {
     term.reals.resize(count());
     term.integers.resize(count());
+    term.term.resize(count());
     ok = ok && std::fread(term.reals.data(), sizeof(double), term.reals.size(), file) ==
                    term.reals.size();
     ok = ok && std::fread(term.integers.data(), sizeof(int), term.integers.size(), file) ==
                    term.integers.size();
+    ok = ok && std::fread(term.term.data(), 1, term.term.size(), file) == term.term.size();
   }
   ok = ok && std::fgetc(file) == EOF;
   std::fclose(file);

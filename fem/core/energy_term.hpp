@@ -48,6 +48,9 @@ struct HessianBlocks {
 struct TermHistory {
   std::vector<double> reals;
   std::vector<int> integers;
+  /// name() of the term it came from (Model::history records it, and Model::restore_history
+  /// refuses it for a term of another name); empty when not recorded.
+  std::string term;
   bool empty() const { return reals.empty() && integers.empty(); }
 };
 

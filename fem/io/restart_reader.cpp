@@ -3,6 +3,8 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -41,6 +43,25 @@ class RestartFile {
     if (!attribute.valid() || H5Aread(attribute.get(), type, &value) < 0)
       fail("attribute " + name + " of " + path + " cannot be read");
     return value;
+  }
+  // The string attribute `name` of the object at `path`, or nothing when it has none.
+  std::optional<std::string> text_attribute(const std::string& path,
+                                            const std::string& name) const {
+    if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
+      return std::nullopt;
+    Hdf5Handle attribute(
+        H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
+    Hdf5Handle type(attribute.valid() ? H5Aget_type(attribute.get()) : -1, H5Tclose);
+    constexpr std::size_t longest = 256;  // a term's name is a word
+    const std::size_t size = type.valid() ? H5Tget_size(type.get()) : 0;
+    if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING ||
+        H5Tis_variable_str(type.get()) > 0 || size == 0 || size > longest)
+      fail("attribute " + name + " of " + path + " is not a short fixed-length string");
+    std::vector<char> buffer(size, '\0');
+    if (H5Aread(attribute.get(), type.get(), buffer.data()) < 0)
+      fail("attribute " + name + " of " + path + " cannot be read");
+    return std::string(buffer.begin(), std::find(buffer.begin(), buffer.end(), '\0'));
   }
   // The dataset at `path`, whole, as T (double or int), with its dimensions in *dims.
   template <class T>
@@ -102,6 +123,7 @@ SimulationStart read_restart(const std::filesystem::path& file, int node_count) 
     const std::string group = result_paths::restart_term(static_cast<int>(k));
     start.history[k].reals = h5.dataset<double>(group + "/reals", &dims);
     start.history[k].integers = h5.dataset<int>(group + "/integers", &dims);
+    start.history[k].term = h5.text_attribute(group, "term").value_or("");  // older files: none
   }
   return start;
 }

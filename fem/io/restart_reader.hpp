@@ -14,7 +14,8 @@
 namespace valveplan::fem {
 
 /// The start in `file` (a result.h5): positions of /steps/<k> (k = /restart's attribute
-/// state) as a full DOF vector, its attribute time, and the history of /restart. Throws
+/// state) as a full DOF vector, its attribute time, and the history of /restart (each term's
+/// with its term's name, attribute term; empty where a file of 2026-12-24 has none). Throws
 /// InputError(file, 0, ...) when the file cannot be read as a result file, has no /restart
 /// (a run that did not converge, or one written before 2026-12-24), or holds a state of
 /// another size than `node_count` nodes (naming both counts).

@@ -99,6 +99,7 @@ void write_restart(Hdf5Writer& h5, const SimulationResult& result, const ResultL
     const TermHistory& term = result.history[k];
     const std::string group = result_paths::restart_term(k);
     h5.create_group(group);
+    h5.set_attribute(group, "term", term.term);
     h5.write_doubles(group + "/reals", term.reals.data(), term.reals.size(), 0);
     h5.write_integers(group + "/integers", term.integers.data(), term.integers.size(), 0);
   }

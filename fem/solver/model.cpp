@@ -110,7 +110,10 @@ void Model::restart_increment() {
 std::vector<TermHistory> Model::history() const {
   std::vector<TermHistory> result;
   result.reserve(terms_.size());
-  for (const auto& entry : terms_) result.push_back(entry.term->history());
+  for (const auto& entry : terms_) {
+    result.push_back(entry.term->history());
+    result.back().term = entry.term->name();
+  }
   return result;
 }
 
@@ -121,6 +124,15 @@ void Model::restore_history(const std::vector<TermHistory>& history) {
                           " energy terms and this model has " + std::to_string(terms_.size()) +
                           ": a warm start needs the same terms (contact, barrier, springs, "
                           "loads)");
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const std::string_view name = terms_[k].term->name();
+    if (!history[k].term.empty() && history[k].term != name)
+      throw ConfigError("start.history", "energy term " + std::to_string(k) + " of the start is '" +
+                                             history[k].term + "' and this model's is '" +
+                                             std::string(name) +
+                                             "': a warm start needs the same terms in the "
+                                             "same order");
+  }
   for (std::size_t k = 0; k < terms_.size(); ++k) terms_[k].term->restore_history(history[k]);
 }
 

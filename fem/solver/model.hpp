@@ -68,8 +68,9 @@ class Model {
   /// EnergyTerm::history of every term, active or not, in the order they were added.
   std::vector<TermHistory> history() const;
   /// EnergyTerm::restore_history of every term from a history() of a model built from the
-  /// same scenario and mesh. Throws ConfigError ("start.history") for another term count or
-  /// a term's history that does not fit.
+  /// same scenario and mesh. Throws ConfigError ("start.history") for another term count, a
+  /// history recorded from a term of another name (TermHistory::term), or a term's history
+  /// that does not fit.
   void restore_history(const std::vector<TermHistory>& history);
 
  private:

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fem/io/restart_reader.hpp"
 #include "fem/io/sha256.hpp"
 
 namespace valveplan::app {
@@ -350,6 +351,10 @@ TEST_F(ProgramTest, AWarmStartGoesOnFromAnEarlierResult) {
     return nlohmann::json::parse(std::ifstream(folder / "summary.json"));
   };
   ASSERT_GT(summary_in(output_)["newton_iterations"].get<int>(), 0);
+  // The result keeps each term's history under the term's name.
+  const fem::SimulationStart kept = fem::read_restart(output_ / "result.h5", 9);
+  ASSERT_FALSE(kept.history.empty());
+  for (const fem::TermHistory& term : kept.history) EXPECT_FALSE(term.term.empty());
 
   // From the folder or the file: in balance at once, the start recorded among the inputs.
   for (const std::filesystem::path& start : {output_, output_ / "result.h5"}) {

@@ -2,7 +2,8 @@
 // (SimulationStart::history, SimulationResult::history): two sheets pressed together by
 // pressure, started again at the end with their history, are in balance (no Newton
 // iteration) at the same state; started under 10 % more pressure they reach the cold run's
-// equilibrium at that pressure in fewer iterations; a history of another model is refused.
+// equilibrium at that pressure in fewer iterations; a history of another model is refused,
+// by its size or its terms' names.
 #include <gtest/gtest.h>
 
 #include "fem/core/check.hpp"
@@ -59,6 +60,20 @@ TEST(StartHistory, AClosedContactStateStartsInBalanceWithItsHistory) {
   for (TermHistory& term : wrong)
     if (!term.reals.empty()) term.reals.pop_back();
   refused(wrong);
+  // Each term's history names its term; two of them swapped are refused by name, even
+  // where both are empty and would fit.
+  ASSERT_GE(cold.history.size(), 2u);
+  for (const TermHistory& term : cold.history) EXPECT_FALSE(term.term.empty());
+  std::vector<TermHistory> swapped = cold.history;
+  std::size_t a = 0, b = 1;
+  while (b < swapped.size() && swapped[b].term == swapped[a].term) ++b;
+  ASSERT_LT(b, swapped.size());
+  std::swap(swapped[a].term, swapped[b].term);
+  refused(swapped);
+  std::vector<TermHistory> unnamed = cold.history;  // as an older result file reads
+  for (TermHistory& term : unnamed) term.term.clear();
+  SimulationStart older{cold.positions.back(), 1.0, unnamed};
+  EXPECT_EQ(simulate(scenario, mesh, {}, &older).newton_iterations, 0);
 }
 
 }  // namespace
