@@ -29,8 +29,8 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 }
 
 // A step solved with the held (earlier) factorization meets this fraction of the forcing
-// term (`valveplan-bench-closure --samples 3`, 2026-12-22, two closures at a time; README,
-// "Closure benchmark"):
+// term (`valveplan-bench-closure --samples 3`, 2026-12-22, two closures at a time;
+// docs/closure_history.md, "Closure benchmark, 2026-12-14 to 2026-12-22"):
 // - at the forcing term itself the directions' errors gather in the modes the stale factor
 //   misjudges, the soft ones (sheets sliding on each other), and the closures lost their
 //   robustness: with 40 iterations, prolapse 298 / 265 / 999 steps (two cut-backs in the
@@ -45,7 +45,8 @@ NewtonReport solve_static(const ModelProblem& problem, const SteppingOptions& op
 constexpr double held_factor_tightening = 1e-2;
 
 // An admitting step may multiply the residual by up to this much. Admissions raise it 2-45x
-// (pairs that come in deep, README "Closure benchmark"; 650x seen once); judging them by
+// (pairs that come in deep, docs/closure_history.md, "Closure benchmark, 2026-12-14 to
+// 2026-12-22"; 650x seen once); judging them by
 // the 4x of other steps took more steps (435 against 304 on the prolapse, 2026-12-22). But
 // with no bound at all, a step that tore the mesh was kept because it also admitted: on
 // one prolapse path (damping 1.02e-3) |r| went 0.18 -> 2.4e24 at step 7, 25 steps of
