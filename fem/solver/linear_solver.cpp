@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -136,6 +137,20 @@ SparseMatrix upper_symmetric_part(const SparseMatrix& a) {
   return upper;
 }
 
+// CHOLMOD's ordering search runs METIS, which draws from GKlib's process-wide random
+// generator, seeded anew at each call. Two searches at once interleave their draws, so
+// the ordering would depend on the threads' timing, and with it the round-off of every
+// later solve; on a valve closure, whose path is chaotic, that means the path and the
+// closed state (ConcurrentRuns.* found orderings differing in 1e-15 of the disc's
+// positions with six runs at once, none with AMD alone). So ordering searches are
+// serialized process-wide: this mutex guards the library's global state, not ours. The
+// searches are a few per cent of a closure; the rest of the analysis, the factorizations
+// and the solves run concurrently.
+std::mutex& ordering_search_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 // Eigen's supernodal CHOLMOD Cholesky with one addition: a symbolic analysis with a given
 // fill-reducing permutation, which skips the ordering search (AMD and METIS) and costs only
 // the elimination tree, column counts and supernodes.
@@ -148,7 +163,10 @@ class SupernodalCholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eige
 
   // analyzePattern() with the spare factor of factorize_permuted() following it.
   void analyze(const SparseMatrix& matrix) {
-    analyzePattern(matrix);
+    {
+      const std::lock_guard<std::mutex> lock(ordering_search_mutex());
+      analyzePattern(matrix);
+    }
     copy_spare();
   }
   // The analysis of analyzePattern() with CHOLMOD's ordering step replaced by `permutation`
