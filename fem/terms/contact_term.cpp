@@ -374,7 +374,9 @@ void ContactTerm::restore_history(const TermHistory& history) {
   };
   if (history.reals.size() != 6 * n)
     fail("has " + std::to_string(history.reals.size()) + " numbers; this term's " +
-         std::to_string(n) + " Gauss points need " + std::to_string(6 * n));
+         std::to_string(n) + " Gauss points need " + std::to_string(6 * n) +
+         " (the start was solved on other contact surfaces: another valve, mesh or contact "
+         "quadrature)");
   if (history.integers.empty() || history.integers.size() % 2 == 0)
     fail("has no selection and pairs");
   if (history.integers[0] != (elements ? 1 : 0))
