@@ -56,7 +56,6 @@
 #include <vector>
 
 #include "app/benchmark_arguments.hpp"
-#include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
@@ -708,11 +707,5 @@ int run_benchmark(int argc, char** argv) {
 // An unreadable or foreign state file, or a value that is not a number, ends the benchmark
 // with its reason (exit 2) instead of an uncaught exception.
 int main(int argc, char** argv) {
-  valveplan::app::apply_process_settings();
-  try {
-    return run_benchmark(argc, argv);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "valveplan-bench-closure: %s\n", error.what());
-    return 2;
-  }
+  return valveplan::app::benchmark_main("valveplan-bench-closure", argc, argv, run_benchmark);
 }

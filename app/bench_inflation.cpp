@@ -11,14 +11,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <exception>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/benchmark_arguments.hpp"
-#include "app/process_settings.hpp"
 #include "app/timing_report.hpp"
 #include "fem/core/shape_meshes.hpp"
 #include "fem/solver/model_builder.hpp"
@@ -121,14 +119,8 @@ int run_benchmark(int argc, char** argv) {
   return 0;
 }
 
-// A value that is not a number ends the benchmark with its reason (exit 2).
+// As the valveplan program (app/process_settings.hpp); a value that is not a number ends
+// the benchmark with its reason (exit 2).
 int main(int argc, char** argv) {
-  // As the valveplan program (app/process_settings.hpp).
-  valveplan::app::apply_process_settings();
-  try {
-    return run_benchmark(argc, argv);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "valveplan-bench-inflation: %s\n", error.what());
-    return 2;
-  }
+  return valveplan::app::benchmark_main("valveplan-bench-inflation", argc, argv, run_benchmark);
 }

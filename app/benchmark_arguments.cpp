@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <stdexcept>
+
+#include "app/process_settings.hpp"
 
 namespace valveplan::app {
 
@@ -47,6 +50,17 @@ int benchmark_integer(const std::string& key, const std::string& value) {
   if (number != std::floor(number) || std::abs(number) > 1e9)
     throw std::runtime_error(key + " takes an integer, not \"" + value + "\"");
   return static_cast<int>(number);
+}
+
+int benchmark_main(const std::string& program, int argc, char** argv,
+                   int (*body)(int argc, char** argv)) {
+  apply_process_settings();
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), error.what());
+    return 2;
+  }
 }
 
 }  // namespace valveplan::app

@@ -23,4 +23,11 @@ double benchmark_number(const std::string& key, const std::string& value);
 /// The same for an integer option (a whole number within +-1e9).
 int benchmark_integer(const std::string& key, const std::string& value);
 
+/// A benchmark's main(): applies the valveplan program's process settings
+/// (process_settings.hpp) and returns body(argc, argv); an exception out of it (an
+/// unreadable or foreign file, a value that is not a number) is printed on stderr after
+/// `program` and ends the benchmark with exit 2.
+int benchmark_main(const std::string& program, int argc, char** argv,
+                   int (*body)(int argc, char** argv));
+
 }  // namespace valveplan::app
