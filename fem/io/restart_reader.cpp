@@ -30,36 +30,39 @@ class RestartFile {
       if (H5Lexists(file_.get(), path.substr(0, at).c_str(), H5P_DEFAULT) <= 0) return false;
     return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
   }
+  // The attribute `name` of the object at `path`, opened (the handle invalid when it cannot
+  // be), or nothing when the object has no such attribute.
+  std::optional<Hdf5Handle> open_attribute(const std::string& path, const std::string& name) const {
+    if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
+      return std::nullopt;
+    return Hdf5Handle(
+        H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
+  }
   // The integer (or real) attribute `name` of the object at `path`.
   template <class T>
   T attribute(const std::string& path, const std::string& name) const {
-    if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
-      fail("has no attribute " + name + " on " + path);
-    Hdf5Handle attribute(
-        H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose);
+    const std::optional<Hdf5Handle> attribute = open_attribute(path, name);
+    if (!attribute) fail("has no attribute " + name + " on " + path);
     T value{};
     const hid_t type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG;
-    if (!attribute.valid() || H5Aread(attribute.get(), type, &value) < 0)
+    if (!attribute->valid() || H5Aread(attribute->get(), type, &value) < 0)
       fail("attribute " + name + " of " + path + " cannot be read");
     return value;
   }
   // The string attribute `name` of the object at `path`, or nothing when it has none.
   std::optional<std::string> text_attribute(const std::string& path,
                                             const std::string& name) const {
-    if (!has(path) || H5Aexists_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
-      return std::nullopt;
-    Hdf5Handle attribute(
-        H5Aopen_by_name(file_.get(), path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose);
-    Hdf5Handle type(attribute.valid() ? H5Aget_type(attribute.get()) : -1, H5Tclose);
+    const std::optional<Hdf5Handle> attribute = open_attribute(path, name);
+    if (!attribute) return std::nullopt;
+    const Hdf5Handle type(attribute->valid() ? H5Aget_type(attribute->get()) : -1, H5Tclose);
     constexpr std::size_t longest = 256;  // a term's name is a word
     const std::size_t size = type.valid() ? H5Tget_size(type.get()) : 0;
     if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING ||
         H5Tis_variable_str(type.get()) > 0 || size == 0 || size > longest)
       fail("attribute " + name + " of " + path + " is not a short fixed-length string");
     std::vector<char> buffer(size, '\0');
-    if (H5Aread(attribute.get(), type.get(), buffer.data()) < 0)
+    if (H5Aread(attribute->get(), type.get(), buffer.data()) < 0)
       fail("attribute " + name + " of " + path + " cannot be read");
     return std::string(buffer.begin(), std::find(buffer.begin(), buffer.end(), '\0'));
   }
