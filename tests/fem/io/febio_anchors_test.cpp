@@ -11,6 +11,7 @@
 #include "fem/core/check.hpp"
 #include "fem/terms/anchor_spring_term.hpp"
 #include "fem/terms/spring_term.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -62,12 +63,10 @@ TEST(FebioGroundSprings, EachAnchoredNodeGetsThreeSpringsToFixedGroundNodes) {
 TEST(FebioGroundSprings, BadAnchorsAreRefusedByKey) {
   Mesh mesh = quad_with_spring();
   FebioExport model;
-  try {
-    add_ground_springs({AnchorSpec{"rim", 0.3}}, 100.0, &mesh, &model);
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "anchor.node_set");
-  }
+  EXPECT_EQ(test::config_error_key([&] {
+              add_ground_springs({AnchorSpec{"rim", 0.3}}, 100.0, &mesh, &model);
+            }),
+            "anchor.node_set");
   EXPECT_THROW(add_ground_springs({AnchorSpec{"edge", 0.3}}, 0.0, &mesh, &model), ConfigError);
   EXPECT_EQ(mesh.node_count(), 5);  // nothing added by a refused call
   add_ground_springs({}, 100.0, &mesh, &model);

@@ -6,7 +6,6 @@
 
 #include <sstream>
 
-#include "fem/core/check.hpp"
 #include "fem/io/abaqus_reader.hpp"
 #include "fem/io/abaqus_writer.hpp"
 #include "fem/io/atomic_file.hpp"
@@ -14,6 +13,7 @@
 #include "fem/io/febio_writer.hpp"
 #include "fem/io/vtk_reader.hpp"
 #include "fem/io/vtk_writer.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -121,19 +121,11 @@ TEST(FebioWriter, UnknownSetsAndCurvesAreConfigErrors) {
   FebioExport model;
   model.boundaries.push_back({"nowhere", {true, true, true}, {0.0, 0.0, 0.0}, ""});
   std::ostringstream out;
-  try {
-    write_febio(mixed_mesh(), model, out);
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "boundary[0].node_set");
-  }
+  EXPECT_EQ(test::config_error_key([&] { write_febio(mixed_mesh(), model, out); }),
+            "boundary[0].node_set");
   model.boundaries = {{"tip", {false, false, true}, {0.0, 0.0, 1.0}, "lift"}};
-  try {
-    write_febio(mixed_mesh(), model, out);
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "boundary[0].curve");
-  }
+  EXPECT_EQ(test::config_error_key([&] { write_febio(mixed_mesh(), model, out); }),
+            "boundary[0].curve");
 }
 
 TEST(AbaqusWriter, QuotesNamesWithBlanksAndRefusesCommas) {

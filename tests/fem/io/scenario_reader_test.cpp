@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "fem/core/check.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -290,16 +291,13 @@ TEST_P(BadScenarioTest, GivesAConfigErrorNamingTheKey) {
   const BadScenario& bad = GetParam();
   const bool sets_model = bad.body.find("mesh") == 0 || bad.body.find("valve") == 0;
   const std::string text = sets_model ? bad.body : "mesh = \"m.inp\"\n" + bad.body;
-  try {
-    parse_scenario(text, "case.toml");
-    FAIL() << "expected a ConfigError for\n" << text;
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), bad.key);
-    const std::string what = error.what();
-    EXPECT_NE(what.find("'" + bad.key + "'"), std::string::npos) << what;
-    EXPECT_NE(what.find("case.toml:"), std::string::npos) << what;
-    EXPECT_NE(what.find(bad.fragment), std::string::npos) << what;
-  }
+  const auto error = test::config_error([&] { parse_scenario(text, "case.toml"); });
+  ASSERT_TRUE(error) << "expected a ConfigError for\n" << text;
+  EXPECT_EQ(error->key(), bad.key);
+  const std::string what = error->what();
+  EXPECT_NE(what.find("'" + bad.key + "'"), std::string::npos) << what;
+  EXPECT_NE(what.find("case.toml:"), std::string::npos) << what;
+  EXPECT_NE(what.find(bad.fragment), std::string::npos) << what;
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "fem/core/check.hpp"
 #include "fem/material/lee_sacks_material.hpp"
 #include "fem/material/neo_hookean_material.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -100,36 +100,28 @@ TEST(UncoupledStrainEnergy, IsochoricPartIgnoresVolumeChange) {
 }
 
 TEST(MaterialValidation, RejectsOutOfRangeParametersNamingTheKey) {
-  auto key_of = [](auto make) -> std::string {
-    try {
-      make();
-    } catch (const ConfigError& e) {
-      return e.key();
-    }
-    return "";
-  };
-  EXPECT_EQ(key_of([] {
+  EXPECT_EQ(test::config_error_key([] {
               LeeSacksMaterial(LeeSacksParameters{0.0, 2.9684, 0.2661});
             }),
             "lee_sacks.c0");
-  EXPECT_EQ(key_of([] {
+  EXPECT_EQ(test::config_error_key([] {
               LeeSacksMaterial(LeeSacksParameters{-0.1, 2.9684, 0.2661});
             }),
             "lee_sacks.c0");
-  EXPECT_EQ(key_of([] {
+  EXPECT_EQ(test::config_error_key([] {
               LeeSacksMaterial(LeeSacksParameters{0.2, -1.0, 0.2661});
             }),
             "lee_sacks.c1");
-  EXPECT_EQ(key_of([] {
+  EXPECT_EQ(test::config_error_key([] {
               LeeSacksMaterial(LeeSacksParameters{0.2, 2.9684, -0.1});
             }),
             "lee_sacks.c2");
   EXPECT_EQ(
-      key_of([] {
+      test::config_error_key([] {
         LeeSacksMaterial(LeeSacksParameters{std::numeric_limits<double>::quiet_NaN(), 1.0, 1.0});
       }),
       "lee_sacks.c0");
-  EXPECT_EQ(key_of([] { NeoHookeanMaterial(NeoHookeanParameters{0.0}); }),
+  EXPECT_EQ(test::config_error_key([] { NeoHookeanMaterial(NeoHookeanParameters{0.0}); }),
             "neo_hookean.shear_modulus");
   EXPECT_NO_THROW(LeeSacksMaterial(LeeSacksParameters{0.2, 0.0, 0.0}));
 }

@@ -10,6 +10,7 @@
 #include "fem/core/check.hpp"
 #include "fem/material/membrane_law.hpp"
 #include "tests/support/cases/membrane_fixtures.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -201,12 +202,9 @@ TEST(MembraneLaw, InadmissibleStatesAreReportedNotThrown) {
 }
 
 TEST(MembraneLaw, ValidationNamesTheBadKey) {
-  try {
-    MembraneLaw::nearly_incompressible(lee_sacks(), 0.0);
-    FAIL() << "K = 0 accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "bulk_modulus");
-  }
+  EXPECT_EQ(test::config_error_key([] { MembraneLaw::nearly_incompressible(lee_sacks(), 0.0); }),
+            "bulk_modulus")
+      << "K = 0";
   EXPECT_THROW(MembraneLaw::nearly_incompressible(lee_sacks(), -5.0), ConfigError);
   EXPECT_THROW(
       MembraneLaw::nearly_incompressible(lee_sacks(), std::numeric_limits<double>::infinity()),

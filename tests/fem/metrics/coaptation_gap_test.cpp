@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "fem/core/check.hpp"
 #include "fem/metrics/coaptation_gap.hpp"
 #include "tests/fem/metrics/orifice_test_meshes.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -176,23 +176,20 @@ TEST(CoaptationGap, RefusesBadInput) {
   const Mesh& mesh = sides.leaflets.mesh;
   const VectorXd x = mesh.reference_positions();
   const Vec3 a(-8, 0, 0), b(8, 0, 0);
-  auto key_of = [&](auto&& call) {
-    try {
-      call();
-    } catch (const ConfigError& error) {
-      return error.key();
-    }
-    return std::string("none");
-  };
-  EXPECT_EQ(key_of([&] { coaptation_gap_profile(mesh, x, {}, sides.b, a, b, 0.4, 0.1); }),
-            "coaptation_gap.side_a");
-  EXPECT_EQ(key_of([&] { coaptation_gap_profile(mesh, x, sides.a, {100000}, a, b, 0.4, 0.1); }),
+  EXPECT_EQ(
+      test::config_error_key([&] { coaptation_gap_profile(mesh, x, {}, sides.b, a, b, 0.4, 0.1); }),
+      "coaptation_gap.side_a");
+  EXPECT_EQ(test::config_error_key(
+                [&] { coaptation_gap_profile(mesh, x, sides.a, {100000}, a, b, 0.4, 0.1); }),
             "coaptation_gap.side_b");
-  EXPECT_EQ(key_of([&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, a, 0.4, 0.1); }),
+  EXPECT_EQ(test::config_error_key(
+                [&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, a, 0.4, 0.1); }),
             "coaptation_gap.line");
-  EXPECT_EQ(key_of([&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, b, 0.0, 0.1); }),
+  EXPECT_EQ(test::config_error_key(
+                [&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, b, 0.0, 0.1); }),
             "coaptation_gap.thickness");
-  EXPECT_EQ(key_of([&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, b, 0.4, -1.0); }),
+  EXPECT_EQ(test::config_error_key(
+                [&] { coaptation_gap_profile(mesh, x, sides.a, sides.b, a, b, 0.4, -1.0); }),
             "coaptation_gap.spacing");
 }
 

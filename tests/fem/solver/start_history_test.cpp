@@ -6,8 +6,8 @@
 // by its size or its terms' names.
 #include <gtest/gtest.h>
 
-#include "fem/core/check.hpp"
 #include "fem/solver/simulation.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/verification_cases.hpp"
 
 namespace valveplan::fem {
@@ -46,12 +46,7 @@ TEST(StartHistory, AClosedContactStateStartsInBalanceWithItsHistory) {
   // A history with a term missing, or a term's that does not fit.
   const auto refused = [&](const std::vector<TermHistory>& history) {
     SimulationStart bad{cold.positions.back(), 1.0, history};
-    try {
-      simulate(scenario, mesh, {}, &bad);
-      ADD_FAILURE() << "no ConfigError";
-    } catch (const ConfigError& error) {
-      EXPECT_EQ(error.key(), "start.history");
-    }
+    EXPECT_EQ(test::config_error_key([&] { simulate(scenario, mesh, {}, &bad); }), "start.history");
   };
   std::vector<TermHistory> missing = cold.history;
   missing.pop_back();

@@ -21,6 +21,7 @@
 
 #include "fem/core/check.hpp"
 #include "fem/terms/bending_term.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/finite_difference.hpp"
 #include "tests/support/shell_patch_meshes.hpp"
 
@@ -272,12 +273,9 @@ TEST(BendingInput, RejectsBadParametersAndMeshes) {
   fem::ShellElement third;
   third.nodes = {0, 3, 4, -1};
   fin.shells.push_back(third);
-  try {
-    BendingTerm(fin, all_shells(fin), 0.4, 0.6, 0.5);
-    ADD_FAILURE() << "non-manifold edge accepted";
-  } catch (const fem::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("non-manifold"), std::string::npos);
-  }
+  const auto error = config_error([&] { BendingTerm(fin, all_shells(fin), 0.4, 0.6, 0.5); });
+  ASSERT_TRUE(error) << "non-manifold edge accepted";
+  EXPECT_NE(std::string(error->what()).find("non-manifold"), std::string::npos);
 }
 
 }  // namespace

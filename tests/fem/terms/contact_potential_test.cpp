@@ -10,6 +10,7 @@
 #include <random>
 
 #include "fem/core/check.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -89,16 +90,11 @@ TEST(ContactPotential, PairKernelGradientAndHessianMatchFiniteDifferences) {
 }
 
 TEST(ContactPotential, ValidateNamesTheOffendingKey) {
-  auto key_of = [](ContactParameters p) -> std::string {
-    try {
-      p.validate();
-    } catch (const ConfigError& e) {
-      return e.key();
-    }
-    return "";
+  auto key_of = [](const ContactParameters& p) {
+    return test::config_error_key([&] { p.validate(); });
   };
   ContactParameters p;
-  EXPECT_EQ(key_of(p), "");
+  EXPECT_EQ(key_of(p), test::no_config_error);
   p = {};
   p.k_c = 0.0;
   EXPECT_EQ(key_of(p), "contact.k_c");

@@ -9,6 +9,7 @@
 #include "fem/core/check.hpp"
 #include "fem/terms/bending_term.hpp"
 #include "fem/terms/contact_term.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/shell_patch_meshes.hpp"
 
 namespace valveplan::fem {
@@ -80,12 +81,7 @@ TEST(ContactHistory, AdmissionsAtIteratesAreCarriedAndHistoriesThatDoNotFitAreRe
   EXPECT_NEAR(energy(restarted, close, &gradient), admitted, 1e-12 * admitted);
 
   const auto refused = [](ContactTerm& term, const TermHistory& bad) {
-    try {
-      term.restore_history(bad);
-      ADD_FAILURE() << "no ConfigError";
-    } catch (const ConfigError& error) {
-      EXPECT_EQ(error.key(), "start.history");
-    }
+    EXPECT_EQ(test::config_error_key([&] { term.restore_history(bad); }), "start.history");
   };
   TermHistory short_reals = history;
   short_reals.reals.pop_back();

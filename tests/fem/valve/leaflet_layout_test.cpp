@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fem/core/check.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/sine_arch_valve.hpp"
 
 namespace valveplan::fem {
@@ -130,12 +130,8 @@ TEST_F(LeafletLayoutTest, PapillarySidesSplitAtTheMiddlesOfA2AndP2) {
 TEST(LeafletLayout, TooWideCommissuresAreAConfigError) {
   MitralValveParameters parameters;
   parameters.commissural_width = 20.0;
-  try {
-    LeafletLayout(40.0, 60.0, parameters);
-    FAIL() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "generator.commissural_width");
-  }
+  EXPECT_EQ(test::config_error_key([&] { LeafletLayout(40.0, 60.0, parameters); }),
+            "generator.commissural_width");
 }
 
 }  // namespace

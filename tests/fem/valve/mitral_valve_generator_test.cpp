@@ -13,9 +13,9 @@
 #include <numbers>
 #include <set>
 
-#include "fem/core/check.hpp"
 #include "fem/valve/leaflet_layout.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/sine_arch_valve.hpp"
 
 namespace valveplan::fem {
@@ -480,13 +480,8 @@ TEST(MitralValveGenerator, CommissuralRefinementTightensTheColumnsAroundTheCommi
 }
 
 TEST(MitralValveGenerator, ParameterErrorsNameTheKey) {
-  auto key_of = [](const MitralValveParameters& parameters) -> std::string {
-    try {
-      builtin_valve("builtin:normal", parameters);
-    } catch (const ConfigError& error) {
-      return error.key();
-    }
-    return "no error";
+  auto key_of = [](const MitralValveParameters& parameters) {
+    return test::config_error_key([&] { builtin_valve("builtin:normal", parameters); });
   };
   MitralValveParameters parameters;
   parameters.anterior_height = -1.0;

@@ -15,6 +15,7 @@
 #include "fem/valve/mitral_valve_generator.hpp"
 #include "tests/fem/valve/valve_comparison.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/tricuspid_test_mesh.hpp"
 
 namespace valveplan::fem {
@@ -210,38 +211,31 @@ stiffness = 0.03
 
 TEST(ValveImport, SideFileErrorsNameTheKey) {
   const Mesh mesh = test::tricuspid_test_mesh(36, 4);
-  try {
-    toml_side("[annulus]\nnode_sett = \"annulus\"\n");
+  if (const auto error =
+          test::config_error([] { toml_side("[annulus]\nnode_sett = \"annulus\"\n"); })) {
+    EXPECT_EQ(error->key(), "annulus.node_sett");
+    EXPECT_NE(message(*error).find("valve.toml:2"), std::string::npos) << error->what();
+  } else {
     ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "annulus.node_sett");
-    EXPECT_NE(message(error).find("valve.toml:2"), std::string::npos) << error.what();
   }
-  try {
-    valve_from_mesh(source_of(mesh), toml_side("[leaflets]\nanterior = \"leaflet=1\"\n"));
+  if (const auto error = test::config_error([&] {
+        valve_from_mesh(source_of(mesh), toml_side("[leaflets]\nanterior = \"leaflet=1\"\n"));
+      })) {
+    EXPECT_EQ(error->key(), "leaflets.anterior");
+    EXPECT_NE(message(*error).find("shell set 'leaflet=1'"), std::string::npos) << error->what();
+  } else {
     ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "leaflets.anterior");
-    EXPECT_NE(message(error).find("shell set 'leaflet=1'"), std::string::npos) << error.what();
   }
-  try {
-    valve_from_mesh(source_of(mesh), toml_side("[annulus]\nstart_node = 99\n"));
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "annulus.start_node");
-  }
-  try {
-    toml_side("[chordae]\nstiffness = -1\n");
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "chordae.stiffness");
-  }
-  try {
-    parse_valve_side_file("{\"valve\": {\"kind\": \"aortic\"}}", true, "valve.json");
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "valve.kind");
-  }
+  EXPECT_EQ(test::config_error_key([&] {
+              valve_from_mesh(source_of(mesh), toml_side("[annulus]\nstart_node = 99\n"));
+            }),
+            "annulus.start_node");
+  EXPECT_EQ(test::config_error_key([] { toml_side("[chordae]\nstiffness = -1\n"); }),
+            "chordae.stiffness");
+  EXPECT_EQ(test::config_error_key([] {
+              parse_valve_side_file("{\"valve\": {\"kind\": \"aortic\"}}", true, "valve.json");
+            }),
+            "valve.kind");
   try {
     parse_valve_side_file("{\"valve\": ", true, "valve.json");
     ADD_FAILURE() << "no InputError";

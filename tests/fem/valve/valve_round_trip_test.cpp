@@ -17,6 +17,7 @@
 #include "fem/valve/valve_import.hpp"
 #include "fem/valve/valve_scenario.hpp"
 #include "tests/fem/valve/valve_comparison.hpp"
+#include "tests/support/config_errors.hpp"
 #include "tests/support/tricuspid_test_mesh.hpp"
 
 namespace valveplan::fem {
@@ -194,13 +195,11 @@ TEST(ValveFebioExport, WritesARunnableClosingModel) {
   scenario.anchors.clear();
   scenario.steps.resize(1);
   scenario.pressure->surface = "no_such_set";
-  try {
-    std::ostringstream ignored;
-    write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), ignored);
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "pressure.surface");
-  }
+  EXPECT_EQ(test::config_error_key([&] {
+              std::ostringstream ignored;
+              write_valve_feb(normal_valve(), febio_options_from_scenario(scenario), ignored);
+            }),
+            "pressure.surface");
 }
 
 // The scenario's springs, with a chord group's law overridden by the file, are what the

@@ -13,6 +13,7 @@
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/annulus_csv.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -130,13 +131,10 @@ TEST(ValveScenario, PartOfAChordGroupIsRefused) {
   const std::vector<int>& p2 = valve.mesh.spring_sets.at("marginal_P2");
   ASSERT_GE(p2.size(), 2u);
   valve.mesh.spring_sets["part"] = {p2[0]};
-  try {
-    complete_valve_scenario(given, valve);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "springs[0].spring_set");
-    EXPECT_NE(std::string(error.what()).find("marginal_P2"), std::string::npos) << error.what();
-  }
+  const auto error = test::config_error([&] { complete_valve_scenario(given, valve); });
+  ASSERT_TRUE(error) << "expected a ConfigError";
+  EXPECT_EQ(error->key(), "springs[0].spring_set");
+  EXPECT_NE(std::string(error->what()).find("marginal_P2"), std::string::npos) << error->what();
 }
 
 TEST(ValveScenario, ValidationRefusesSpringsCountedTwiceAndMissingMetricSets) {
@@ -148,23 +146,14 @@ TEST(ValveScenario, ValidationRefusesSpringsCountedTwiceAndMissingMetricSets) {
 
   Scenario regions = complete_valve_scenario(given, valve);
   regions.metrics.regions.push_back("A4");
-  try {
-    validate_scenario(regions, valve.mesh);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "metrics.regions[10]");
-  }
+  EXPECT_EQ(test::config_error_key([&] { validate_scenario(regions, valve.mesh); }),
+            "metrics.regions[10]");
 
   // The coaptation gap's sets: all three or none, existing, and a line of two nodes.
   auto refused_key = [&](auto&& change) {
     Scenario s = complete_valve_scenario(given, valve);
     change(s.metrics);
-    try {
-      validate_scenario(s, valve.mesh);
-    } catch (const ConfigError& error) {
-      return error.key();
-    }
-    return std::string("accepted");
+    return test::config_error_key([&] { validate_scenario(s, valve.mesh); });
   };
   EXPECT_EQ(refused_key([](MetricsSpec& m) { m.coaptation_line_set.clear(); }),
             "metrics.coaptation_line_set");
@@ -181,18 +170,15 @@ TEST(ValveScenario, ValidationRefusesSpringsCountedTwiceAndMissingMetricSets) {
               m.coaptation_posterior.clear();
               m.coaptation_line_set.clear();
             }),
-            "accepted");  // off
+            test::no_config_error);  // off: accepted
 }
 
 TEST(ValveScenario, UnknownBuiltinNameListsTheKnownOnes) {
   const Scenario given = parse_scenario("valve = \"builtin:bicuspid\"\n", "case.toml");
-  try {
-    load_valve(given);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "valve");
-    EXPECT_NE(std::string(error.what()).find("builtin:normal"), std::string::npos);
-  }
+  const auto error = test::config_error([&] { load_valve(given); });
+  ASSERT_TRUE(error) << "expected a ConfigError";
+  EXPECT_EQ(error->key(), "valve");
+  EXPECT_NE(std::string(error->what()).find("builtin:normal"), std::string::npos);
 }
 
 // [generator] annulus_file / papillary_file: the built-in valve generated on the CT

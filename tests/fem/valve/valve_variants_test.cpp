@@ -8,11 +8,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "fem/core/check.hpp"
 #include "fem/io/abaqus_writer.hpp"
 #include "fem/io/mesh_reader.hpp"
 #include "fem/valve/mitral_valve_generator.hpp"
 #include "tests/fem/valve/valve_mesh_checks.hpp"
+#include "tests/support/config_errors.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -120,16 +120,13 @@ TEST(ValveVariants, DilatedAnnulusIsLargerWithUnchangedLeaflets) {
 }
 
 TEST(ValveVariants, UnknownNameListsTheKnownOnes) {
-  try {
-    builtin_valve("builtin:bicuspid", {});
-    FAIL() << "no ConfigError";
-  } catch (const ConfigError& error) {
-    EXPECT_EQ(error.key(), "valve");
-    const std::string message = error.what();
-    EXPECT_NE(message.find("builtin:bicuspid"), std::string::npos);
-    for (const std::string& name : builtin_valve_names())
-      EXPECT_NE(message.find(name), std::string::npos) << name;
-  }
+  const auto error = test::config_error([] { builtin_valve("builtin:bicuspid", {}); });
+  ASSERT_TRUE(error) << "no ConfigError";
+  EXPECT_EQ(error->key(), "valve");
+  const std::string message = error->what();
+  EXPECT_NE(message.find("builtin:bicuspid"), std::string::npos);
+  for (const std::string& name : builtin_valve_names())
+    EXPECT_NE(message.find(name), std::string::npos) << name;
   EXPECT_EQ(builtin_valve_names().size(), 3u);
 }
 
