@@ -124,8 +124,12 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
   };
   hooks.on_attempt = [&log](const fem::IncrementRecord& attempt) {
     std::ostringstream line;
-    line << "increment to t = " << attempt.time << " (dt " << attempt.increment << "): "
-         << (attempt.accepted ? "converged" : "cut back") << ", " << attempt.iterations
+    if (attempt.support_share)
+      line << "support move to " << *attempt.support_share << " of the start's (share "
+           << attempt.increment << "): ";
+    else
+      line << "increment to t = " << attempt.time << " (dt " << attempt.increment << "): ";
+    line << (attempt.accepted ? "converged" : "cut back") << ", " << attempt.iterations
          << " Newton iterations";
     if (attempt.rounds > 0) line << " in " << attempt.rounds << " pseudo-transient steps";
     if (!attempt.accepted) line << " (" << attempt.newton.message << ")";

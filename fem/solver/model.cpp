@@ -1,6 +1,8 @@
 // Model: terms, weights, activation and DOF constraints.
 #include "fem/solver/model.hpp"
 
+#include <utility>
+
 #include "fem/core/check.hpp"
 
 namespace valveplan::fem {
@@ -65,8 +67,15 @@ VectorXd Model::full_state(const VectorXd& y, double t) const {
   for (const auto& c : constraints_) {
     const double scale = c.curve >= 0 ? curves_[c.curve].value(t) : 1.0;
     x[c.dof] = reference_[c.dof] + c.displacement * scale;
+    if (constraint_offsets_.size() > 0) x[c.dof] += constraint_offsets_[c.dof];
   }
   return x;
+}
+
+void Model::set_constraint_offsets(VectorXd offsets) {
+  VP_CHECK(offsets.size() == 0 || offsets.size() == dof_count(),
+           "constraint offsets of the wrong size");
+  constraint_offsets_ = std::move(offsets);
 }
 
 VectorXd Model::free_part(const VectorXd& x) const {

@@ -44,8 +44,14 @@ class Model {
   const std::vector<int>& free_index() const { return free_index_; }
   const std::vector<int>& free_dofs() const { return free_dofs_; }
 
-  /// Full state at time t from the free values y (constrained DOFs from their curves).
+  /// Full state at time t from the free values y (constrained DOFs from their curves, plus
+  /// the constraint offsets when set).
   VectorXd full_state(const VectorXd& y, double t) const;
+  /// Offsets [mm, rad] added to the constrained DOFs' values (a full DOF vector; the free
+  /// DOFs' entries are not used; empty = none): the supports of a start state on their way
+  /// to the scenario's (run_support_transition). Throws std::logic_error for another size.
+  void set_constraint_offsets(VectorXd offsets);
+  const VectorXd& constraint_offsets() const { return constraint_offsets_; }
   /// Free part of a full state.
   VectorXd free_part(const VectorXd& x) const;
 
@@ -88,6 +94,7 @@ class Model {
   std::vector<int> constraint_of_dof_;  // index into constraints_, -1 if free
   std::vector<int> free_index_;
   std::vector<int> free_dofs_;
+  VectorXd constraint_offsets_;  // empty = none
 };
 
 }  // namespace valveplan::fem

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "fem/core/check.hpp"
 #include "fem/solver/model_problem.hpp"
 #include "fem/terms/inertia_term.hpp"
 
@@ -329,6 +331,11 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
   }
 }
 
+// The increments of a support transition, in shares of the move: the whole move first (a
+// warm start's jump, as before transitions were cut back), halved down to 1/1024 while it
+// fails.
+const StepDefinition support_transition{"support move", 1.0, 1.0, 1.0 / 1024.0, 1.0, {}};
+
 // Newton solves of one static increment, each from the last one's solution, while the
 // terms admit pairs at it (see solve_increment).
 constexpr int max_admission_rounds = 10;
@@ -365,45 +372,44 @@ NewtonReport solve_increment(Model& model, double t, const SteppingOptions& opti
   return report;
 }
 
-}  // namespace
-
-StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOptions& options,
-                     SolverWorkspace* workspace, double* time, VectorXd* y,
-                     const IncrementCallback& on_increment) {
+// The adaptive increment loop of run_step and run_support_transition, over a parameter s
+// (pseudo-time, or the share of a support move) from *s to step.end_time: `solve(target,
+// &trial, &record)` solves the increment to s = target from the converged *y into trial
+// (filling the record's Newton report and counts), `accept(target)` takes the converged
+// state *y at s = target. An increment that fails is cut back from the last converged
+// state, one converging within easy_iterations lets the next grow; a span of zero is one
+// attempt at *s (re-equilibrate). On failure *s and *y hold the last converged state.
+template <class Solve, class Accept>
+StepOutcome advance(const StepDefinition& step, const SteppingOptions& options,
+                    const char* parameter, double* s, VectorXd* y, Solve&& solve, Accept&& accept) {
   StepOutcome outcome;
   outcome.name = step.name;
-  for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
-
-  const double span = step.end_time - *time;
+  const double span = step.end_time - *s;
   double increment = std::min(step.initial_increment, std::max(span, 0.0));
   const double epsilon = 1e-12 * std::max(1.0, std::abs(step.end_time));
   if (span <= epsilon) {
-    // Zero-length step (e.g. a change of active terms only): re-equilibrate at *time.
+    // Zero-length step (e.g. a change of active terms only): re-equilibrate at *s.
     increment = 0.0;
   }
   bool first = true;
-  while (first || *time < step.end_time - epsilon) {
+  while (first || *s < step.end_time - epsilon) {
     first = false;
-    const double target = increment > 0.0 ? std::min(*time + increment, step.end_time) : *time;
+    const double target = increment > 0.0 ? std::min(*s + increment, step.end_time) : *s;
     VectorXd trial = *y;
-    int iterations = 0;
     IncrementRecord record;
     record.time = target;
-    record.increment = target - *time;
-    record.newton =
-        solve_increment(model, target, options, workspace, &trial, &iterations, &record.rounds);
-    record.iterations = iterations;
-    outcome.newton_iterations += iterations;
+    record.increment = target - *s;
+    solve(target, &trial, &record);
+    outcome.newton_iterations += record.iterations;
     record.accepted = record.newton.converged();
     outcome.increments.push_back(record);
     if (options.on_attempt) options.on_attempt(record);
     if (record.accepted) {
-      *time = target;
+      *s = target;
       *y = trial;
       outcome.residual = record.newton.residual;
       ++outcome.accepted_increments;
-      model.update_state(model.full_state(*y, *time));
-      if (on_increment) on_increment(*time);
+      accept(target);
       if (record.newton.iterations <= options.easy_iterations)
         increment = std::min(step.max_increment, increment * options.growth);
       continue;
@@ -411,15 +417,53 @@ StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOpt
     ++outcome.failed_increments;
     increment *= options.cutback;
     if (increment < step.min_increment) {
-      outcome.message = "increment below the minimum at t = " + std::to_string(*time) +
-                        " (last Newton: " + to_string(record.newton.status) + ": " +
-                        record.newton.message + ")";
-      outcome.end_time = *time;
+      outcome.message = "increment below the minimum at " + std::string(parameter) + " = " +
+                        std::to_string(*s) + " (last Newton: " + to_string(record.newton.status) +
+                        ": " + record.newton.message + ")";
+      outcome.end_time = *s;
       return outcome;
     }
   }
   outcome.converged = true;
-  outcome.end_time = *time;
+  outcome.end_time = *s;
+  return outcome;
+}
+
+}  // namespace
+
+StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOptions& options,
+                     SolverWorkspace* workspace, double* time, VectorXd* y,
+                     const IncrementCallback& on_increment) {
+  for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
+  return advance(
+      step, options, "t", time, y,
+      [&](double target, VectorXd* trial, IncrementRecord* record) {
+        record->newton = solve_increment(model, target, options, workspace, trial,
+                                         &record->iterations, &record->rounds);
+      },
+      [&](double target) {
+        model.update_state(model.full_state(*y, target));
+        if (on_increment) on_increment(target);
+      });
+}
+
+StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
+                                   const SteppingOptions& options, SolverWorkspace* workspace,
+                                   double time, VectorXd* y) {
+  VP_CHECK(offsets.size() == model.dof_count(), "support offsets of the wrong size");
+  double share = 0.0;
+  const StepOutcome outcome = advance(
+      support_transition, options, "the support move's share", &share, y,
+      [&](double target, VectorXd* trial, IncrementRecord* record) {
+        model.set_constraint_offsets((1.0 - target) * offsets);
+        record->time = time;
+        record->support_share = target;
+        record->newton = solve_increment(model, time, options, workspace, trial,
+                                         &record->iterations, &record->rounds);
+      },
+      [&](double) { model.update_state(model.full_state(*y, time)); });
+  model.set_constraint_offsets((1.0 - share) * offsets);
+  if (outcome.converged) model.set_constraint_offsets({});
   return outcome;
 }
 

@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,7 +107,10 @@ struct SteppingOptions {
 
 struct IncrementRecord {
   double time = 0.0;
-  double increment = 0.0;
+  double increment = 0.0;  ///< of time, or in a support transition of the move's share
+  /// In a support transition (run_support_transition): the share of the move reached at
+  /// the attempt's end, in (0, 1]; empty otherwise.
+  std::optional<double> support_share;
   bool accepted = false;
   int iterations = 0;   ///< linear solves of the attempt (Newton or pseudo-transient steps)
   int rounds = 0;       ///< pseudo-transient steps of the final solve (0 without pseudo-inertia)
@@ -144,5 +148,19 @@ using IncrementCallback = std::function<void(double time)>;
 StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOptions& options,
                      SolverWorkspace* workspace, double* time, VectorXd* y,
                      const IncrementCallback& on_increment = {});
+
+/// Brings the constrained DOFs from their curves' values at `time` plus `offsets` (a full DOF
+/// vector; the free DOFs' entries are not used: where a start state has its supports) to
+/// their curves' values, the free DOFs *y following: the model's constraint offsets are
+/// (1 - s) `offsets` over a share s from 0 to 1, in increments as run_step takes them in
+/// time (the whole move first, cut back while it fails, grown when it converges easily),
+/// each solved at `time` as an increment of run_step is, the terms' state updated after
+/// each. On entry *y is the start's free part, the model's offsets `offsets` and its terms'
+/// state that of the start. On success the model's offsets are cleared and *y is the
+/// equilibrium at `time`; on failure they stay at the last converged share (the outcome's
+/// end_time) and *y holds that state.
+StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
+                                   const SteppingOptions& options, SolverWorkspace* workspace,
+                                   double time, VectorXd* y);
 
 }  // namespace valveplan::fem

@@ -57,6 +57,30 @@ ElementFields element_fields(const ModelBuild& build, const Mesh& mesh, const Ve
   return fields;
 }
 
+// Where the start state has the constrained DOFs against where the model puts them at
+// `time` (a full DOF vector, 0 at the free DOFs): a start solved with its supports elsewhere
+// (papillary tips moved, a ring's displacement) moves them there by a support transition.
+// Differences within rounding of the coordinates are taken as none.
+VectorXd start_support_offsets(const Model& model, const VectorXd& start, double time) {
+  const VectorXd placed = model.full_state(model.free_part(start), time);
+  VectorXd offsets = start - placed;
+  const double rounding = 1e-12 * std::max(1.0, placed.lpNorm<Eigen::Infinity>());
+  for (int d = 0; d < model.dof_count(); ++d)
+    if (model.free_index()[d] >= 0 || std::abs(offsets[d]) <= rounding) offsets[d] = 0.0;
+  return offsets;
+}
+
+// One outcome of a support transition followed by the step's own: the counts summed, the
+// rest the step's.
+StepOutcome add_outcome(const StepOutcome& transition, StepOutcome step) {
+  step.accepted_increments += transition.accepted_increments;
+  step.failed_increments += transition.failed_increments;
+  step.newton_iterations += transition.newton_iterations;
+  step.increments.insert(step.increments.begin(), transition.increments.begin(),
+                         transition.increments.end());
+  return step;
+}
+
 }  // namespace
 
 void validate_scenario(const Scenario& scenario, const Mesh& mesh) {
@@ -204,19 +228,33 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
         model.set_group_active(group, active);
       continue;
     }
+    StepOutcome transition;  // a start's supports brought to the scenario's
+    transition.converged = true;
     if (!started) {
       // The start is the accepted state the terms' filters (contact pairs) begin from,
-      // under the activation of the first step run.
+      // under the activation of the first step run, with its supports where it has them.
       for (const auto& [group, active] : step.group_activation)
         model.set_group_active(group, active);
+      const VectorXd offsets = start_support_offsets(model, start->positions, time);
+      const bool moved = offsets.lpNorm<Eigen::Infinity>() > 0.0;
+      if (moved) model.set_constraint_offsets(offsets);
       model.update_state(model.full_state(y, time));
       if (!start->history.empty()) model.restore_history(start->history);
       started = true;
+      if (moved)
+        transition = run_support_transition(model, offsets, build.stepping, &workspace, time, &y);
     }
-    const StepOutcome outcome =
-        run_step(model, step, build.stepping, &workspace, &time, &y, [&](double t) {
-          if (hooks.progress) hooks.progress(std::min(1.0, t / total), step.name);
-        });
+    StepOutcome outcome = transition;
+    if (transition.converged)
+      outcome = add_outcome(
+          transition, run_step(model, step, build.stepping, &workspace, &time, &y, [&](double t) {
+            if (hooks.progress) hooks.progress(std::min(1.0, t / total), step.name);
+          }));
+    else {
+      outcome.end_time = time;
+      outcome.message = "the supports' move from the start state failed: " + transition.message;
+    }
+    outcome.name = step.name;
     StepReport report;
     report.name = outcome.name;
     report.converged = outcome.converged;

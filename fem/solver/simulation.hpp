@@ -78,15 +78,17 @@ struct SimulationHooks {
 ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mesh);
 
 /// A state to start the protocol from instead of the reference at time 0: `positions`
-/// (full DOF vector of the mesh's size, constrained DOFs overwritten by their curves at
-/// `time`), taken as converged at `time`. Steps that end before `time` are not run (nor
-/// reported; their term activations are applied); the first step that ends at or after it
-/// runs from there, so a start at the last step's end time solves only the final
-/// equilibrium from `positions` (a warm start).
-/// The terms' history (the contact pair filter, unwrapped hinge angles) is formed anew at
-/// `positions` when `history` is empty. A closed state is an equilibrium under the filter of
-/// its last increment, which that forms anew without the pairs admitted at the increment's
-/// iterates that no longer face at the end: the prolapse's closed state is then out of
+/// (full DOF vector of the mesh's size), taken as converged at `time`. Where its
+/// constrained DOFs are not where the scenario's curves put them at `time` (a state solved
+/// with the papillary tips elsewhere, or before a ring's displacement), the first step run
+/// brings them there first by a support transition (run_support_transition: the whole
+/// move, cut back while it fails), counted in that step's report. Steps that end before `time` are
+/// not run (nor reported; their term activations are applied); the first step that ends at or after
+/// it runs from there, so a start at the last step's end time solves only the final equilibrium
+/// from `positions` (a warm start). The terms' history (the contact pair filter, unwrapped hinge
+/// angles) is formed anew at `positions` when `history` is empty. A closed state is an equilibrium
+/// under the filter of its last increment, which that forms anew without the pairs admitted at the
+/// increment's iterates that no longer face at the end: the prolapse's closed state is then out of
 /// balance by 0.018 N and takes 147 steps to settle again. With `history` (a
 /// SimulationResult::history of the same scenario and mesh, or one whose terms are built
 /// alike), that filter is restored instead (Model::restore_history; ConfigError

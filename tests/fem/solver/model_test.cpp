@@ -1,5 +1,6 @@
 // Model DOF constraints: constraining a list at once is constrain() for each entry in
-// order (the last constraint of a DOF wins), with the same free numbering and states.
+// order (the last constraint of a DOF wins), with the same free numbering and states;
+// constraint offsets move the constrained DOFs only.
 #include <gtest/gtest.h>
 
 #include "fem/solver/model.hpp"
@@ -27,6 +28,24 @@ TEST(ModelConstraints, ListEqualsOneByOne) {
   EXPECT_DOUBLE_EQ(x[11], 11.0 + 2.0 * 0.5);  // on the ramp at t = 0.5
   EXPECT_DOUBLE_EQ(x[2], 2.0);
   EXPECT_DOUBLE_EQ(x[0], 3.0);
+}
+
+TEST(ModelConstraints, OffsetsMoveTheConstrainedDofsOnly) {
+  const VectorXd reference = VectorXd::LinSpaced(6, 0.0, 5.0);
+  Model model(reference);
+  const int ramp = model.add_curve(LoadCurve::ramp());
+  model.constrain({{1, 0.0, -1}, {4, 2.0, ramp}});
+  const VectorXd y = VectorXd::Constant(4, 9.0);
+  const VectorXd plain = model.full_state(y, 0.5);
+  model.set_constraint_offsets(VectorXd::Constant(6, 0.25));
+  const VectorXd moved = model.full_state(y, 0.5);
+  EXPECT_DOUBLE_EQ(moved[1], plain[1] + 0.25);
+  EXPECT_DOUBLE_EQ(moved[4], 4.0 + 2.0 * 0.5 + 0.25);
+  for (int d : {0, 2, 3, 5}) EXPECT_EQ(moved[d], 9.0) << d;  // free: the offsets unused
+  EXPECT_EQ(model.free_part(moved), y);
+  model.set_constraint_offsets({});
+  EXPECT_EQ(model.full_state(y, 0.5), plain);
+  EXPECT_THROW(model.set_constraint_offsets(VectorXd::Zero(5)), std::logic_error);
 }
 
 }  // namespace

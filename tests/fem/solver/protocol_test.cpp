@@ -3,6 +3,7 @@
 // protocol, and adaptive cutback of an increment that fails.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -107,7 +108,10 @@ TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   // is solved again from there (a zero-length step), then the unload runs.
   SimulationStart start;
   start.positions = full.positions[0];
-  for (int k = 0; k < start.positions.size(); ++k) start.positions[k] += 0.02 * std::sin(1.7 * k);
+  const std::vector<int>& rim = mesh.node_sets.at("rim");
+  for (int k = 0; k < start.positions.size(); ++k)
+    if (std::find(rim.begin(), rim.end(), k / 3) == rim.end())
+      start.positions[k] += 0.02 * std::sin(1.7 * k);
   start.time = 1.0;
   const SimulationResult warm = simulate(s, mesh, {}, &start);
   ASSERT_TRUE(warm.converged) << warm.message;
@@ -117,6 +121,13 @@ TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   EXPECT_LT(warm.steps[0].newton_iterations, full.steps[0].newton_iterations);
   EXPECT_LT((warm.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_NEAR(warm.positions[1][3 * center + 2], 0.0, 1e-6);
+  // With the rim moved too, its support transition is one more increment of the step.
+  SimulationStart moved_rim = start;
+  for (int node : rim) moved_rim.positions[3 * node] += 0.02;
+  const SimulationResult transition = simulate(s, mesh, {}, &moved_rim);
+  ASSERT_TRUE(transition.converged) << transition.message;
+  EXPECT_EQ(transition.steps[0].increments, 2);
+  EXPECT_LT((transition.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
 
   // A start far from balance, the dome three times as high: its membrane forces are
   // orders of magnitude beyond the solution's, and a tolerance taken from them alone would
