@@ -244,13 +244,21 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
       if (moved)
         transition = run_support_transition(model, offsets, build.stepping, &workspace, time, &y);
     }
+    // A transition that ends at the step's end is the step's solve: a re-equilibration
+    // after it would form the contact filter anew at its state and crawl to settle again
+    // (SimulationStart).
+    const bool step_done = !transition.increments.empty() &&
+                           step.end_time <= time + 1e-12 * std::max(1.0, std::abs(step.end_time));
     StepOutcome outcome = transition;
-    if (transition.converged)
+    if (transition.converged && step_done) {
+      outcome.end_time = time;
+      if (hooks.progress) hooks.progress(std::min(1.0, time / total), step.name);
+    } else if (transition.converged) {
       outcome = add_outcome(
           transition, run_step(model, step, build.stepping, &workspace, &time, &y, [&](double t) {
             if (hooks.progress) hooks.progress(std::min(1.0, t / total), step.name);
           }));
-    else {
+    } else {
       outcome.end_time = time;
       outcome.message = "the supports' move from the start state failed: " + transition.message;
     }

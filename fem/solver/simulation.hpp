@@ -82,7 +82,9 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
 /// constrained DOFs are not where the scenario's curves put them at `time` (a state solved
 /// with the papillary tips elsewhere, or before a ring's displacement), the first step run
 /// brings them there first by a support transition (run_support_transition: the whole
-/// move, cut back while it fails), counted in that step's report. Steps that end before `time` are
+/// move, cut back while it fails), counted in that step's report; a start at that step's
+/// end is solved by the transition alone (not re-equilibrated after it under a filter
+/// formed anew, which crawls: see below). Steps that end before `time` are
 /// not run (nor reported; their term activations are applied); the first step that ends at or after
 /// it runs from there, so a start at the last step's end time solves only the final equilibrium
 /// from `positions` (a warm start). The terms' history (the contact pair filter, unwrapped hinge

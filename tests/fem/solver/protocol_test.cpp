@@ -121,12 +121,12 @@ TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   EXPECT_LT(warm.steps[0].newton_iterations, full.steps[0].newton_iterations);
   EXPECT_LT((warm.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_NEAR(warm.positions[1][3 * center + 2], 0.0, 1e-6);
-  // With the rim moved too, its support transition is one more increment of the step.
+  // With the rim moved too, its support transition is the load step's solve.
   SimulationStart moved_rim = start;
   for (int node : rim) moved_rim.positions[3 * node] += 0.02;
   const SimulationResult transition = simulate(s, mesh, {}, &moved_rim);
   ASSERT_TRUE(transition.converged) << transition.message;
-  EXPECT_EQ(transition.steps[0].increments, 2);
+  EXPECT_EQ(transition.steps[0].increments, 1);
   EXPECT_LT((transition.positions[0] - full.positions[0]).lpNorm<Eigen::Infinity>(), 1e-6);
 
   // A start far from balance, the dome three times as high: its membrane forces are

@@ -55,7 +55,7 @@ TEST(SupportTransition, AMoveTooLargeForOneJumpIsCutBackToTheTranslatedEquilibri
   EXPECT_EQ(*warm.attempts.front().support_share, 1.0);
   EXPECT_FALSE(warm.attempts.front().accepted);
   EXPECT_GT(warm.result.steps.front().failed_increments, 0);
-  // Shares rise to the whole move, then the step itself re-equilibrates at t = 1.
+  // Shares rise to the whole move, which ends the step (a start at its end).
   double share = 0.0;
   int transition_attempts = 0;
   for (const IncrementRecord& record : warm.attempts) {
@@ -69,7 +69,8 @@ TEST(SupportTransition, AMoveTooLargeForOneJumpIsCutBackToTheTranslatedEquilibri
   }
   EXPECT_EQ(share, 1.0);
   EXPECT_GT(transition_attempts, 2);
-  EXPECT_FALSE(warm.attempts.back().support_share.has_value());
+  EXPECT_TRUE(warm.attempts.back().support_share.has_value());
+  EXPECT_EQ(warm.result.steps.front().increments, 3);
 
   const VectorXd expected = translated(inflated, move);
   EXPECT_LT((warm.result.positions.back() - expected).lpNorm<Eigen::Infinity>(), 1e-5);
@@ -87,7 +88,7 @@ TEST(SupportTransition, ASmallMoveIsTakenWholeAndAStartInPlaceMovesNothing) {
   const std::array<double, 3> small{0.02, -0.01, 0.0};
   const WarmRun nudged = start_with_rim_moved(mesh, inflated, small);
   ASSERT_TRUE(nudged.result.converged) << nudged.result.message;
-  ASSERT_GE(nudged.attempts.size(), 2u);
+  ASSERT_EQ(nudged.attempts.size(), 1u);
   ASSERT_TRUE(nudged.attempts.front().support_share.has_value());
   EXPECT_EQ(*nudged.attempts.front().support_share, 1.0);
   EXPECT_TRUE(nudged.attempts.front().accepted);
