@@ -2,13 +2,13 @@
 #include "app/export_command.hpp"
 
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "app/command_errors.hpp"
 #include "app/exit_codes.hpp"
 #include "fem/core/check.hpp"
 #include "fem/io/scenario_reader.hpp"
-#include "fem/io/text_parsing.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/valve_export.hpp"
 #include "fem/valve/valve_scenario.hpp"
@@ -17,10 +17,10 @@ namespace valveplan::app {
 namespace {
 
 int run(const ExportOptions& options) {
-  const std::string extension = fem::to_lower(options.output.extension().string());
-  if (extension != ".feb" && extension != ".inp" && extension != ".vtk")
+  const std::optional<fem::ValveMeshFormat> format = fem::valve_mesh_format(options.output);
+  if (!format)
     throw fem::InputError(options.output.string(), 0,
-                          "unknown export format '" + extension +
+                          "unknown export format '" + options.output.extension().string() +
                               "' (supported: .feb FEBio 4, .inp Abaqus, .vtk legacy VTK)");
   fem::Scenario scenario = fem::read_scenario(options.scenario);
   if (!scenario.valve)
@@ -31,13 +31,12 @@ int run(const ExportOptions& options) {
   scenario = fem::complete_valve_scenario(std::move(scenario), valve);
   fem::validate_scenario(scenario, valve.mesh);
   // The FEBio options are checked before any file is written.
-  const fem::ValveFebioOptions febio =
-      extension == ".feb" ? fem::febio_options_from_scenario(scenario) : fem::ValveFebioOptions{};
-  if (extension == ".feb") fem::write_valve_feb(valve, febio, options.output);
-  if (extension == ".inp") fem::write_valve_inp(valve, options.output);
-  if (extension == ".vtk") fem::write_valve_vtk(valve, options.output);
+  const fem::ValveFebioOptions febio = *format == fem::ValveMeshFormat::febio
+                                           ? fem::febio_options_from_scenario(scenario)
+                                           : fem::ValveFebioOptions{};
+  // The mesh and its side file replace earlier ones together or not at all.
   const std::filesystem::path side = options.output.string() + ".toml";
-  fem::write_valve_side_file(valve, side);
+  fem::write_valve_and_side_file(valve, *format, febio, options.output, side);
   std::cout << options.output.string() << "\n" << side.string() << "\n";
   return exit_success;
 }

@@ -29,7 +29,11 @@ void commit_temporary(const std::filesystem::path& temporary, const std::filesys
   }
 }
 
-void write_text_atomically(const std::filesystem::path& target, std::string_view text) {
+namespace {
+
+// Writes `text` to a fresh temporary file beside `target` and flushes it to disk; returns
+// its path. Throws OutputError naming the target (and leaves no temporary) on failure.
+std::filesystem::path write_temporary(const std::filesystem::path& target, std::string_view text) {
   const std::filesystem::path temporary = temporary_path_for(target);
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) throw OutputError("cannot create " + temporary.string() + ": " + std::strerror(errno));
@@ -42,7 +46,36 @@ void write_text_atomically(const std::filesystem::path& target, std::string_view
     std::filesystem::remove(temporary, ignored);
     throw OutputError("cannot write " + target.string() + ": " + std::strerror(saved_errno));
   }
-  commit_temporary(temporary, target);
+  return temporary;
+}
+
+}  // namespace
+
+void write_text_atomically(const std::filesystem::path& target, std::string_view text) {
+  commit_temporary(write_temporary(target, text), target);
+}
+
+void write_texts_atomically(const std::vector<TextFile>& files) {
+  std::vector<std::filesystem::path> temporaries;
+  try {
+    for (const TextFile& file : files)
+      temporaries.push_back(write_temporary(file.target, file.text));
+  } catch (const OutputError&) {
+    std::error_code ignored;
+    for (const std::filesystem::path& temporary : temporaries)
+      std::filesystem::remove(temporary, ignored);
+    throw;
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    try {
+      commit_temporary(temporaries[k], files[k].target);
+    } catch (const OutputError&) {
+      std::error_code ignored;
+      for (std::size_t rest = k + 1; rest < files.size(); ++rest)
+        std::filesystem::remove(temporaries[rest], ignored);
+      throw;
+    }
+  }
 }
 
 }  // namespace valveplan::fem

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace valveplan::fem {
 
@@ -26,5 +27,19 @@ void commit_temporary(const std::filesystem::path& temporary, const std::filesys
 /// Writes `text` to a temporary file beside `target`, flushes it to disk, then renames it
 /// over `target`. Throws OutputError (and leaves `target` untouched) on failure.
 void write_text_atomically(const std::filesystem::path& target, std::string_view text);
+
+/// A file of write_texts_atomically: its target and its whole text.
+struct TextFile {
+  std::filesystem::path target;
+  std::string_view text;
+};
+
+/// Writes several files as one output (a mesh and its side file): each text to a temporary
+/// file beside its target, flushed to disk, and only once every one is written, renames
+/// them over their targets in order. A failure while writing (a folder missing, the disk
+/// full) removes the temporaries and leaves every target untouched; a rename fails only if
+/// the folder is removed or replaced meanwhile, and leaves the earlier targets replaced.
+/// Throws OutputError naming the file.
+void write_texts_atomically(const std::vector<TextFile>& files);
 
 }  // namespace valveplan::fem

@@ -1,12 +1,15 @@
 // Valve export (see the header).
 #include "fem/valve/valve_export.hpp"
 
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include "fem/core/check.hpp"
 #include "fem/io/abaqus_writer.hpp"
 #include "fem/io/atomic_file.hpp"
 #include "fem/io/febio_anchors.hpp"
+#include "fem/io/text_parsing.hpp"
 #include "fem/io/vtk_writer.hpp"
 #include "fem/valve/valve_side_file.hpp"
 
@@ -95,6 +98,26 @@ void write_valve_inp(const ValveModel& valve, const std::filesystem::path& file)
 
 void write_valve_side_file(const ValveModel& valve, const std::filesystem::path& file) {
   write_text_atomically(file, valve_side_file_text(valve));
+}
+
+std::optional<ValveMeshFormat> valve_mesh_format(const std::filesystem::path& file) {
+  const std::string extension = to_lower(file.extension().string());
+  if (extension == ".feb") return ValveMeshFormat::febio;
+  if (extension == ".inp") return ValveMeshFormat::abaqus;
+  if (extension == ".vtk") return ValveMeshFormat::vtk;
+  return std::nullopt;
+}
+
+void write_valve_and_side_file(const ValveModel& valve, ValveMeshFormat format,
+                               const ValveFebioOptions& options, const std::filesystem::path& file,
+                               const std::filesystem::path& side) {
+  std::ostringstream mesh;
+  if (format == ValveMeshFormat::febio) write_valve_feb(valve, options, mesh);
+  if (format == ValveMeshFormat::abaqus) write_abaqus(valve.mesh, mesh);
+  if (format == ValveMeshFormat::vtk) write_vtk(valve.mesh, mesh);
+  const std::string mesh_text = mesh.str();
+  const std::string side_text = valve_side_file_text(valve);
+  write_texts_atomically({{file, mesh_text}, {side, side_text}});
 }
 
 }  // namespace valveplan::fem

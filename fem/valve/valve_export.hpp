@@ -77,4 +77,19 @@ void write_valve_inp(const ValveModel& valve, const std::filesystem::path& file)
 /// Writes valve_side_file_text(valve) (valve_side_file.hpp) to a .toml file (atomic).
 void write_valve_side_file(const ValveModel& valve, const std::filesystem::path& file);
 
+/// The mesh file formats a valve is exported to.
+enum class ValveMeshFormat { febio, abaqus, vtk };
+
+/// The format a file's extension names: .feb, .inp or .vtk (any case); none for another.
+std::optional<ValveMeshFormat> valve_mesh_format(const std::filesystem::path& file);
+
+/// Writes the valve's mesh as `file` in `format` (FEBio with `options`, as write_valve_feb;
+/// the others as write_valve_inp / write_valve_vtk) and its side file as `side`
+/// (write_valve_side_file), as one output (write_texts_atomically, atomic_file.hpp): both
+/// are written in full before either replaces its target, so a failure to write either
+/// leaves both as they were, never a new mesh beside an old side file.
+void write_valve_and_side_file(const ValveModel& valve, ValveMeshFormat format,
+                               const ValveFebioOptions& options, const std::filesystem::path& file,
+                               const std::filesystem::path& side);
+
 }  // namespace valveplan::fem

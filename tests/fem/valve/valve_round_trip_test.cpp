@@ -6,9 +6,12 @@
 // the model around the mesh (material, springs, pressure sign, contact, pins).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "fem/core/check.hpp"
+#include "fem/io/atomic_file.hpp"
 #include "fem/io/febio_reader.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/valve/annulus_csv.hpp"
@@ -31,6 +34,13 @@ const ValveModel& normal_valve() {
 const ValveModel& prolapse_valve() {
   static const ValveModel valve = builtin_valve("builtin:prolapse", {});
   return valve;
+}
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 void write(const ValveModel& valve, const std::filesystem::path& file) {
@@ -61,6 +71,27 @@ TEST_P(ValveRoundTrip, GeneratedValveWithSideFileIsTheSame) {
     EXPECT_EQ(read.name, valve->name);
     test::expect_same_valve(read, *valve, 1e-9);
   }
+}
+
+// The export's pair (write_valve_and_side_file): the mesh in the format its extension names
+// and its side file read back as the valve; when the side file cannot be written, an
+// earlier mesh is not replaced.
+TEST_P(ValveRoundTrip, TheMeshAndItsSideFileAreWrittenAsAPair) {
+  const std::filesystem::path mesh = file("pair");
+  const std::filesystem::path side = mesh.string() + ".toml";
+  const std::optional<ValveMeshFormat> format = valve_mesh_format(mesh);
+  ASSERT_TRUE(format);
+  write_valve_and_side_file(prolapse_valve(), *format, ValveFebioOptions{}, mesh, side);
+  test::expect_same_valve(read_valve(mesh, side), prolapse_valve(), 1e-9);
+
+  // The dilated valve has other node positions, so a replaced mesh would differ.
+  const std::string written = read_file(mesh);
+  const std::filesystem::path nowhere = folder_.path() / "missing" / "pair.toml";
+  EXPECT_THROW(write_valve_and_side_file(builtin_valve("builtin:dilated", {}), *format,
+                                         ValveFebioOptions{}, mesh, nowhere),
+               OutputError);
+  EXPECT_TRUE(read_file(mesh) == written) << "the earlier mesh was replaced";
+  test::expect_same_valve(read_valve(mesh, side), prolapse_valve(), 1e-9);
 }
 
 // A valve on the measured CT skeleton: scanner coordinates and a valve frame that is not

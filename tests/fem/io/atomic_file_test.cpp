@@ -1,0 +1,49 @@
+// Files written as one output (write_texts_atomically): every file replaces its target, or,
+// when one of them cannot be written, none does and no temporary is left behind.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "fem/io/atomic_file.hpp"
+#include "tests/fem/valve/valve_comparison.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int entries(const std::filesystem::path& folder) {
+  int count = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++count;
+  return count;
+}
+
+TEST(AtomicFiles, FilesWrittenAsOneOutputReplaceTheirTargetsTogetherOrNotAtAll) {
+  const test::TemporaryFolder folder{"atomic-files"};
+  const std::filesystem::path mesh = folder.path() / "valve.vtk";
+  const std::filesystem::path side = folder.path() / "valve.vtk.toml";
+  write_texts_atomically({{mesh, "mesh 1"}, {side, "side 1"}});
+  EXPECT_EQ(read_text(mesh), "mesh 1");
+  EXPECT_EQ(read_text(side), "side 1");
+
+  // The second file's folder is missing: the first target keeps its old text.
+  const std::filesystem::path nowhere = folder.path() / "missing" / "valve.vtk.toml";
+  EXPECT_THROW(write_texts_atomically({{mesh, "mesh 2"}, {nowhere, "side 2"}}), OutputError);
+  EXPECT_EQ(read_text(mesh), "mesh 1");
+  EXPECT_EQ(entries(folder.path()), 2);  // no temporary left
+
+  write_texts_atomically({{mesh, "mesh 3"}, {side, "side 3"}});
+  EXPECT_EQ(read_text(mesh), "mesh 3");
+  EXPECT_EQ(read_text(side), "side 3");
+  EXPECT_EQ(entries(folder.path()), 2);
+}
+
+}  // namespace
+}  // namespace valveplan::fem
