@@ -18,9 +18,11 @@
 // Every run prints the coaptation gap on cuts, an orifice estimate independent of the ROA
 // (fem/metrics/coaptation_gap.hpp). --roa-variants on also prints the ROA with the metric's
 // own parameters moved (patch h/2 and 2h, shrink step 0.3 and 0.8, 17 rays per cone).
-// --save-state FILE writes the closed state (raw doubles) and FILE.history the terms'
-// history (SimulationResult::history); --load-state FILE skips the
-// closure and prints those two for a saved state of the same valve and mesh (or, with
+// --save-state FILE writes the closed run as a result file (result.h5's format,
+// fem/io/result_writer.hpp: the closed state and the terms' history in /restart, so
+// `valveplan simulate --start FILE` reads it too; --out DIR writes the same as DIR/result.h5
+// with the summary); --load-state FILE (a result file, or a folder holding result.h5, of the
+// same valve and mesh) skips the closure and prints those two for its last state (or, with
 // FILE = reference, for the open reference).
 // --scenario FILE closes that scenario (a valve scenario, docs/scenario.md) instead of the
 // one --valve, --mesh-size and --set write. Every run prints how its pseudo-transient steps
@@ -36,27 +38,30 @@
 // the last step's end), down to the benchmarked mesh. The wall counts every level; the
 // time shares and the step summary are the last level's. It reaches the ramp's
 // equilibrium, in no fewer steps (README, "Closure benchmark").
-// --start-state FILE solves the closure at full load from a saved state (--save-state) of
-// the same valve and mesh instead (SimulationStart), with the terms' history --save-state
-// wrote beside it (FILE.history: the contact pair filter the state was solved under), or,
-// with --start-history off, with that history formed anew at the state: from the closed
-// state itself this measures what a warm start costs with and without the filter carried.
+// --start-state FILE solves the closure at full load from the last state of a result file
+// (--save-state, --out, or `valveplan simulate`) of the same valve and mesh instead
+// (SimulationStart, fem/io/restart_reader.hpp), with the terms' history written with it
+// (/restart: the contact pair filter the state was solved under), or, with --start-history
+// off, with that history formed anew at the state: from the closed state itself this
+// measures what a warm start costs with and without the filter carried.
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
-#include <stdexcept>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/benchmark_arguments.hpp"
 #include "app/timing_report.hpp"
+#include "fem/io/provenance.hpp"
+#include "fem/io/restart_reader.hpp"
 #include "fem/io/result_writer.hpp"
 #include "fem/io/scenario_reader.hpp"
 #include "fem/io/vtk_writer.hpp"
@@ -82,6 +87,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // --scenario: a file that cannot be read or is not a valid scenario ends the benchmark
 // with its reason (exit 2), as `valveplan simulate` would refuse it.
+// The text of a scenario file read_scenario_or_exit has read.
+std::string text_of(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 Scenario read_scenario_or_exit(const std::string& file) {
   try {
     return read_scenario(file);
@@ -227,80 +240,13 @@ void print_spread(const char* name, std::vector<double> values, const char* form
   std::printf(" (min / median / max)\n");
 }
 
-/// The closed state x (3 DOFs per node, doubles, native byte order) to `path`.
-void write_state(const std::string& path, const VectorXd& x) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error("cannot write " + path);
-  const std::size_t written = std::fwrite(x.data(), sizeof(double), x.size(), file);
-  std::fclose(file);
-  if (written != static_cast<std::size_t>(x.size()))
-    throw std::runtime_error("short write " + path);
-}
-
-/// A state written by write_state for a mesh of `node_count` nodes.
-VectorXd read_state(const std::string& path, int node_count) {
-  VectorXd x(3 * node_count);
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw std::runtime_error("cannot read " + path);
-  const std::size_t read = std::fread(x.data(), sizeof(double), x.size(), file);
-  const bool more = std::fgetc(file) != EOF;
-  std::fclose(file);
-  if (read != static_cast<std::size_t>(x.size()) || more)
-    throw std::runtime_error(path + " is not a state of this valve's " +
-                             std::to_string(node_count) + " nodes");
-  return x;
-}
-
-/// The terms' history of a closed state (SimulationResult::history) to `path`: per term the
-/// counts of reals, integers and name characters (uint64), then the reals (doubles), the
-/// integers (int32) and the term's name, in native byte order, after the term count (uint64).
-void write_history(const std::string& path, const std::vector<TermHistory>& history) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error("cannot write " + path);
-  bool ok = true;
-  const auto put_count = [&](std::uint64_t n) { ok = ok && std::fwrite(&n, 8, 1, file) == 1; };
-  put_count(history.size());
-  for (const TermHistory& term : history) {
-    put_count(term.reals.size());
-    put_count(term.integers.size());
-    put_count(term.term.size());
-    ok = ok && std::fwrite(term.reals.data(), sizeof(double), term.reals.size(), file) ==
-                   term.reals.size();
-    ok = ok && std::fwrite(term.integers.data(), sizeof(int), term.integers.size(), file) ==
-                   term.integers.size();
-    ok = ok && std::fwrite(term.term.data(), 1, term.term.size(), file) == term.term.size();
-  }
-  ok = std::fclose(file) == 0 && ok;
-  if (!ok) throw std::runtime_error("short write " + path);
-}
-
-/// A history written by write_history.
-std::vector<TermHistory> read_history(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw std::runtime_error("cannot read " + path);
-  bool ok = true;
-  // No count can exceed the file's bytes (a file of another kind must not allocate more).
-  const std::uint64_t bytes = std::filesystem::file_size(path);
-  const auto count = [&]() {
-    std::uint64_t n = 0;
-    ok = ok && std::fread(&n, 8, 1, file) == 1 && n <= bytes;
-    return ok ? n : 0;
-  };
-  std::vector<TermHistory> history(count());
-  for (TermHistory& term : history) {
-    term.reals.resize(count());
-    term.integers.resize(count());
-    term.term.resize(count());
-    ok = ok && std::fread(term.reals.data(), sizeof(double), term.reals.size(), file) ==
-                   term.reals.size();
-    ok = ok && std::fread(term.integers.data(), sizeof(int), term.integers.size(), file) ==
-                   term.integers.size();
-    ok = ok && std::fread(term.term.data(), 1, term.term.size(), file) == term.term.size();
-  }
-  ok = ok && std::fgetc(file) == EOF;
-  std::fclose(file);
-  if (!ok) throw std::runtime_error(path + " is not a history written by --save-state");
-  return history;
+/// The result file a state argument names: FILE, or FILE/result.h5 when it is a folder (as
+/// `valveplan simulate --start` takes it).
+std::filesystem::path result_file_of(const std::string& argument) {
+  std::error_code ignored;
+  return std::filesystem::is_directory(argument, ignored)
+             ? std::filesystem::path(argument) / result_file_name
+             : std::filesystem::path(argument);
 }
 
 // The contact map of each commissural leaflet and two columns either side, one character
@@ -491,13 +437,16 @@ int run_benchmark(int argc, char** argv) {
                  usage.c_str());
     return 2;
   }
-  // The scenario a user would write, read by the same reader.
-  Scenario scenario =
-      scenario_file.empty()
-          ? parse_scenario("valve = \"" + valve_name + "\"\n[generator]\nmesh_size = " +
-                               std::to_string(mesh_size) + "\n" + settings,
-                           "bench_closure.toml")
-          : read_scenario_or_exit(scenario_file);
+  // The scenario a user would write, read by the same reader; its text, with the command
+  // line (options the scenario cannot hold among them), is the result files' provenance.
+  const std::string composed = "valve = \"" + valve_name +
+                               "\"\n[generator]\nmesh_size = " + std::to_string(mesh_size) + "\n" +
+                               settings;
+  Scenario scenario = scenario_file.empty() ? parse_scenario(composed, "bench_closure.toml")
+                                            : read_scenario_or_exit(scenario_file);
+  std::string scenario_text = "# valveplan-bench-closure";
+  for (int i = 1; i < argc; ++i) scenario_text += std::string(" ") + argv[i];
+  scenario_text += "\n" + (scenario_file.empty() ? composed : text_of(scenario_file));
   if (!scenario_file.empty()) {
     if (!scenario.valve) {
       std::fprintf(stderr, "valveplan-bench-closure: %s is not a valve scenario (no `valve`)\n",
@@ -548,8 +497,10 @@ int run_benchmark(int argc, char** argv) {
   if (rounds > 0) scenario.solver.max_damped_steps = rounds;
   if (!load_state.empty()) {
     // The metrics' checks on a saved state, without the closure.
-    const VectorXd x = load_state == "reference" ? valve.mesh.reference_positions()
-                                                 : read_state(load_state, valve.mesh.node_count());
+    const VectorXd x =
+        load_state == "reference"
+            ? valve.mesh.reference_positions()
+            : read_restart(result_file_of(load_state), valve.mesh.node_count()).positions;
     print_coaptation_gap(valve,
                          coaptation_gap(valve.mesh, x, metrics_options(scenario, valve.mesh)));
     if (roa_variants) print_roa_variants(valve, scenario, x);
@@ -558,10 +509,9 @@ int run_benchmark(int argc, char** argv) {
   std::optional<SimulationStart> carried;
   if (!coarse_sizes.empty()) carried = close_coarse_levels(written, coarse_sizes, valve, scenario);
   if (!start_state.empty()) {
-    carried.emplace();
-    carried->positions = read_state(start_state, valve.mesh.node_count());
-    carried->time = scenario.steps.back().end_time;
-    if (start_history) carried->history = read_history(start_state + ".history");
+    carried = read_restart(result_file_of(start_state), valve.mesh.node_count());
+    carried->time = scenario.steps.back().end_time;  // at full load, whatever it was saved at
+    if (!start_history) carried->history.clear();
   }
   const SimulationResult result =
       simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr);
@@ -602,10 +552,9 @@ int run_benchmark(int argc, char** argv) {
                   local.y(), local.z());
     }
     const VectorXd& x = result.positions.back();
-    if (!save_state.empty()) {
-      write_state(save_state, x);
-      write_history(save_state + ".history", result.history);
-    }
+    if (!save_state.empty())
+      write_result_hdf5(save_state, scenario, scenario_text, valve.mesh, result,
+                        input_files(scenario));
     double highest = -1e300;
     for (int e : valve.mesh.shell_sets.at("P2"))
       for (int k = 0; k < valve.mesh.shells[e].node_count(); ++k)
@@ -664,7 +613,7 @@ int run_benchmark(int argc, char** argv) {
   }
   if (!out.empty()) {
     std::filesystem::create_directories(out);
-    write_results(out, scenario, "", valve.mesh, result);
+    write_results(out, scenario, scenario_text, valve.mesh, result);
     // The reference and the last state in the valve frame, for looking at the closed shape.
     Mesh local = valve.mesh;
     for (int n = 0; n < local.node_count(); ++n)
