@@ -12,7 +12,9 @@
 // apart); and the same valve written as .feb, .inp and .vtk and read back is in
 // equilibrium at that state with the same metrics within 1 %. The prolapse restarted from
 // its closed state with the contact filter it was solved under is in balance there, and
-// with stiffer P2 chords closes in a few steps near the cold closure. The default valve on the CT
+// with stiffer P2 chords closes in a few steps near the cold closure; the closed state's
+// derivative in the P2 chords' stiffness (one solve with its tangent) matches central
+// differences of warm re-solves. The default valve on the CT
 // skeleton of shared/data (a measured annulus) closes to a converged equilibrium, and the
 // prolapse valve split into triangles closes as the quad one does. Slow: minutes.
 #include <gtest/gtest.h>
@@ -24,6 +26,7 @@
 #include <functional>
 
 #include "fem/io/scenario_reader.hpp"
+#include "fem/solver/equilibrium_sensitivity.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/model_problem.hpp"
 #include "fem/solver/simulation.hpp"
@@ -251,6 +254,35 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   EXPECT_NEAR(w.roa.area_cm2, 0.481, 0.02 * 0.481);  // the cold closure's, within 2 %
   EXPECT_NEAR(w.contact.area_cm2, 0.861, 0.02 * 0.861);
   EXPECT_EQ(w.crossings.size(), 0u);
+
+  // The closed state's derivative in the P2 chords' stiffness by one solve with its tangent
+  // (EquilibriumSensitivity), against central differences of two warm re-solves at -/+ 1 %
+  // (measured 2026-12-24: |dx/dk| 18.0 mm per N/mm, the two apart by 9e-5 of it; one-sided
+  // differences are 7e-3 off).
+  const ScenarioOfParameter p2_stiffness = [](double k) {
+    Scenario scenario =
+        parse_scenario("valve = \"builtin:prolapse\"\n[generator]\nprolapse_chord_stiffness = " +
+                           std::to_string(k) + "\n",
+                       "p2.toml");
+    return complete_valve_scenario(scenario, load_valve(scenario));
+  };
+  const double k = 0.03, h = 0.01 * k;
+  ASSERT_EQ(p2_stiffness(k).springs.size(), c.scenario.springs.size());
+  const EquilibriumSensitivity sensitivity(c.scenario, c.valve.mesh, c.result);
+  const VectorXd derivative = sensitivity.state_derivative(p2_stiffness, k, 1e-4);
+  VectorXd resolved[2];
+  for (int side = 0; side < 2; ++side) {
+    const SimulationResult r =
+        simulate(p2_stiffness(k + (side == 0 ? -h : h)), c.valve.mesh, {}, &start);
+    ASSERT_TRUE(r.converged) << r.message;
+    resolved[side] = r.positions.back();
+  }
+  const VectorXd differences = (resolved[1] - resolved[0]) / (2.0 * h);
+  const double scale = differences.lpNorm<Eigen::Infinity>();
+  std::printf("prolapse, d x / d k(P2): |dx/dk| %.3f mm per N/mm, off the differences by %.2e\n",
+              scale, (derivative - differences).lpNorm<Eigen::Infinity>() / scale);
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT((derivative - differences).lpNorm<Eigen::Infinity>(), 1e-3 * scale);
 }
 
 TEST(ValveClosureSlow, NormalValveCloses) {

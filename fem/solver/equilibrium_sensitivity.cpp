@@ -1,0 +1,105 @@
+// Sensitivities of a converged equilibrium (see the header).
+#include "fem/solver/equilibrium_sensitivity.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "fem/core/check.hpp"
+#include "fem/solver/model_builder.hpp"
+#include "fem/solver/model_problem.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+// GMRES on the tangent, preconditioned by its own factorization: a few iterations where
+// the symmetric part needed a shift or the tangent is not symmetric (follower pressure),
+// one where it factored as it is.
+constexpr double solve_tolerance = 1e-10;
+constexpr int solve_iterations = 400;
+
+}  // namespace
+
+struct EquilibriumSensitivity::Evaluation {
+  VectorXd residual;  ///< on the free DOFs [N]
+  VectorXd state;     ///< full DOF vector: the free DOFs' values, the constraints' places
+};
+
+EquilibriumSensitivity::Evaluation EquilibriumSensitivity::evaluate_at(
+    const Scenario& scenario) const {
+  ModelBuild build = build_model(scenario, mesh_);
+  Model& model = *build.model;
+  for (const StepDefinition& step : build.steps)
+    for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
+  if (model.free_dofs() != free_dofs_)
+    throw ConfigError("parameter", "the scenario at another value constrains other DOFs");
+  Evaluation evaluation;
+  evaluation.state = model.full_state(free_state_, time_);
+  model.update_state(evaluation.state);
+  if (!history_.empty()) model.restore_history(history_);
+  const ModelProblem problem(model, time_);
+  problem.evaluate(free_state_, &evaluation.residual, nullptr);
+  return evaluation;
+}
+
+EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
+                                               const SimulationResult& result)
+    : mesh_(mesh) {
+  if (!result.converged || result.positions.empty() || result.steps.empty())
+    throw ConfigError("result", "sensitivities need a converged run (" + result.message + ")");
+  time_ = result.steps.back().end_time;
+  history_ = result.history;
+  state_ = result.positions.back();
+  ModelBuild build = build_model(scenario, mesh_);
+  Model& model = *build.model;
+  for (const StepDefinition& step : build.steps)
+    for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
+  VP_CHECK(state_.size() == model.dof_count(), "the result is of another mesh");
+  free_dofs_ = model.free_dofs();
+  free_state_ = model.free_part(state_);
+  model.update_state(state_);
+  if (!history_.empty()) model.restore_history(history_);
+  const ModelProblem problem(model, time_);
+  VectorXd residual;
+  problem.evaluate(free_state_, &residual, &tangent_);
+  symmetric_ = problem.is_symmetric();
+  factorization_ = linear_solver_.factorize(tangent_, symmetric_);
+  if (!factorization_.ok)
+    throw std::runtime_error("the tangent at the equilibrium cannot be factorized: " +
+                             factorization_.message);
+}
+
+EquilibriumSensitivity::~EquilibriumSensitivity() = default;
+
+VectorXd EquilibriumSensitivity::residual_derivative(const ScenarioOfParameter& scenario_at,
+                                                     double value, double step) const {
+  VP_CHECK(step > 0.0, "the parameter's step must be positive");
+  const Evaluation minus = evaluate_at(scenario_at(value - step));
+  const Evaluation plus = evaluate_at(scenario_at(value + step));
+  return (plus.residual - minus.residual) / (2.0 * step);
+}
+
+VectorXd EquilibriumSensitivity::state_derivative(const ScenarioOfParameter& scenario_at,
+                                                  double value, double step) const {
+  VP_CHECK(step > 0.0, "the parameter's step must be positive");
+  const Evaluation minus = evaluate_at(scenario_at(value - step));
+  const Evaluation plus = evaluate_at(scenario_at(value + step));
+  const VectorXd rhs = -(plus.residual - minus.residual) / (2.0 * step);
+  // The constrained DOFs' own derivative (zero unless the parameter moves them).
+  VectorXd derivative = (plus.state - minus.state) / (2.0 * step);
+  VectorXd free_derivative = VectorXd::Zero(rhs.size());
+  if (rhs.squaredNorm() > 0.0) {
+    LinearSolveReport report = linear_solver_.solve_with_held_factor(
+        tangent_, rhs, &free_derivative, solve_tolerance, solve_iterations);
+    // A non-symmetric tangent's own solve: GMRES, then UMFPACK LU when that stagnates (a
+    // symmetric one's would be of the shifted matrix).
+    if (!report.ok && !symmetric_) report = linear_solver_.solve(rhs, &free_derivative);
+    if (!report.ok)
+      throw std::runtime_error("the solve with the equilibrium's tangent failed: " +
+                               report.message);
+  }
+  for (std::size_t i = 0; i < free_dofs_.size(); ++i)
+    derivative[free_dofs_[i]] = free_derivative[static_cast<int>(i)];
+  return derivative;
+}
+
+}  // namespace valveplan::fem

@@ -1,0 +1,78 @@
+// Sensitivities of a converged equilibrium to the parameters of its scenario (DESIGN §7:
+// chordal calibration, gradient-based repair search). At a static equilibrium the free
+// DOFs' residual vanishes, r(y(p), p) = 0, so
+//     K dy/dp = -dr/dp,   K = dr/dy the static tangent at the state,
+// one linear solve per parameter with K factorized once. dr/dp is taken by central
+// differences of the residual at the fixed state between the models of the scenario at
+// p - h and p + h (each built anew, under the contact pair filter the state was solved
+// under): exact to rounding for a parameter the energy is linear in (a chord group's
+// stiffness), O(h^2) otherwise, and it costs two residual evaluations, not two solves.
+// A parameter that moves constrained DOFs (a prescribed displacement) contributes their
+// own derivative, by the same differences of where the models put them.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "fem/core/mesh.hpp"
+#include "fem/io/scenario.hpp"
+#include "fem/solver/linear_solver.hpp"
+#include "fem/solver/simulation.hpp"
+
+namespace valveplan::fem {
+
+/// The scenario at parameter value p (the mesh stays the same).
+using ScenarioOfParameter = std::function<Scenario(double p)>;
+
+/// The tangent of one converged state, factorized once, and the state's derivatives.
+/// Holds its own model (built from the scenario) and factorization: not shared between
+/// threads, cheap to build again for another state.
+class EquilibriumSensitivity {
+ public:
+  /// The last state of `result` (a converged run of `scenario` on `mesh`) at its last
+  /// step's end, under the terms' history it was solved under (result.history). Throws
+  /// ConfigError ("result") for a run that did not converge, and std::runtime_error when
+  /// the tangent cannot be factorized.
+  EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
+                         const SimulationResult& result);
+  ~EquilibriumSensitivity();
+  EquilibriumSensitivity(const EquilibriumSensitivity&) = delete;
+  EquilibriumSensitivity& operator=(const EquilibriumSensitivity&) = delete;
+
+  /// dx/dp at the state [mm per unit of p], a full DOF vector, for the parameter
+  /// `scenario_at` sets, at its value `value`, with the residual's differences over
+  /// `value` -/+ `step`. `scenario_at(value)` must be the scenario the state was solved
+  /// for. Throws std::runtime_error when the solve with the tangent fails.
+  VectorXd state_derivative(const ScenarioOfParameter& scenario_at, double value,
+                            double step) const;
+
+  /// The residual's derivative dr/dp on the free DOFs [N per unit of p] (see above).
+  VectorXd residual_derivative(const ScenarioOfParameter& scenario_at, double value,
+                               double step) const;
+
+  /// The factorization of the tangent: for further solves with it (a parameter's
+  /// derivative of another quantity by an adjoint solve).
+  const LinearSolver& linear_solver() const { return linear_solver_; }
+  const LinearSolveReport& factorization() const { return factorization_; }
+  const SparseMatrix& tangent() const { return tangent_; }
+  /// The state's free DOFs and full DOF vector.
+  const VectorXd& free_state() const { return free_state_; }
+  const VectorXd& state() const { return state_; }
+
+ private:
+  struct Evaluation;
+  Evaluation evaluate_at(const Scenario& scenario) const;
+
+  const Mesh& mesh_;
+  double time_ = 0.0;
+  std::vector<TermHistory> history_;
+  VectorXd state_;
+  VectorXd free_state_;
+  std::vector<int> free_dofs_;
+  SparseMatrix tangent_;
+  bool symmetric_ = true;
+  LinearSolver linear_solver_;
+  LinearSolveReport factorization_;
+};
+
+}  // namespace valveplan::fem

@@ -1,0 +1,114 @@
+// Sensitivities of converged equilibria (EquilibriumSensitivity) against finite differences
+// of re-solved equilibria: dx/dp by one solve with the state's tangent must match
+// (x(p + h) - x(p - h)) / 2h of two warm-started re-solves, for the pressure on two sheets
+// in contact (under the contact pair filter carried), for the stiffness of a chord that
+// holds an inflated disc down, and for the prescribed displacement of that chord's anchor
+// (a parameter that moves a constrained DOF). The residual's derivative of a parameter the
+// energy is linear in does not depend on the difference step.
+#include <gtest/gtest.h>
+
+#include "fem/core/shape_meshes.hpp"
+#include "fem/solver/equilibrium_sensitivity.hpp"
+#include "fem/solver/simulation.hpp"
+#include "tests/support/config_errors.hpp"
+#include "tests/support/verification_cases.hpp"
+
+namespace valveplan::fem {
+namespace {
+
+// The equilibrium of scenario_at(value) started from `from` with its history.
+VectorXd resolved(const ScenarioOfParameter& scenario_at, double value, const Mesh& mesh,
+                  const SimulationResult& from) {
+  const Scenario scenario = scenario_at(value);
+  SimulationStart start{from.positions.back(), scenario.steps.back().end_time, from.history};
+  const SimulationResult result = simulate(scenario, mesh, {}, &start);
+  EXPECT_TRUE(result.converged) << result.message;
+  return result.converged ? result.positions.back() : VectorXd();
+}
+
+// dx/dp by the sensitivity against central differences of re-solves at value -/+ h.
+void expect_derivative_matches_resolves(const ScenarioOfParameter& scenario_at, double value,
+                                        double h, const Mesh& mesh, double tolerance) {
+  const SimulationResult base = simulate(scenario_at(value), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity sensitivity(scenario_at(value), mesh, base);
+  const VectorXd derivative = sensitivity.state_derivative(scenario_at, value, h);
+  const VectorXd minus = resolved(scenario_at, value - h, mesh, base);
+  const VectorXd plus = resolved(scenario_at, value + h, mesh, base);
+  ASSERT_EQ(minus.size(), derivative.size());
+  ASSERT_EQ(plus.size(), derivative.size());
+  const VectorXd differences = (plus - minus) / (2.0 * h);
+  const double scale = differences.lpNorm<Eigen::Infinity>();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((derivative - differences).lpNorm<Eigen::Infinity>(), tolerance * scale)
+      << "|dx/dp| " << scale;
+}
+
+TEST(EquilibriumSensitivity, PressureOnSheetsInContactMatchesResolves) {
+  const Mesh mesh = test::parallel_sheets_mesh(2.0, 0.125, 0.45, ElementShape::quad);
+  const ScenarioOfParameter pressed = [](double kpa) {
+    return test::parallel_sheets_scenario(kpa);
+  };
+  expect_derivative_matches_resolves(pressed, 13.332, 0.01, mesh, 1e-5);
+}
+
+// The inflation disc with a chord from its centre to an anchor 5 mm below it.
+Mesh tethered_disc() {
+  Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  const int centre = mesh.node_sets.at("center").front();
+  mesh.nodes.push_back(mesh.nodes[centre] - Vec3(0.0, 0.0, 5.0));
+  mesh.node_sets["anchor"] = {mesh.node_count() - 1};
+  mesh.springs.push_back({centre, mesh.node_count() - 1});
+  mesh.spring_sets["chord"] = {0};
+  return mesh;
+}
+
+Scenario tethered_scenario(double stiffness, double anchor_drop) {
+  Scenario scenario = test::inflation_scenario();
+  BoundarySpec anchor;
+  anchor.node_set = "anchor";
+  anchor.displacement = {0.0, 0.0, -anchor_drop};
+  scenario.boundaries.push_back(anchor);
+  SpringSpec chord;
+  chord.spring_set = "chord";
+  chord.stiffness = stiffness;
+  scenario.springs.push_back(chord);
+  return scenario;
+}
+
+TEST(EquilibriumSensitivity, ChordStiffnessAndAnchorMatchResolves) {
+  const Mesh mesh = tethered_disc();
+  const ScenarioOfParameter stiffness = [](double k) { return tethered_scenario(k, 0.5); };
+  expect_derivative_matches_resolves(stiffness, 1.0, 1e-3, mesh, 1e-5);
+  const ScenarioOfParameter drop = [](double d) { return tethered_scenario(1.0, d); };
+  expect_derivative_matches_resolves(drop, 0.5, 0.01, mesh, 1e-5);
+
+  // The anchor's own derivative is that of its prescribed place: -1 in z.
+  const SimulationResult base = simulate(drop(0.5), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity sensitivity(drop(0.5), mesh, base);
+  const VectorXd derivative = sensitivity.state_derivative(drop, 0.5, 0.01);
+  const int anchor = mesh.node_sets.at("anchor").front();
+  EXPECT_NEAR(derivative[3 * anchor + 2], -1.0, 1e-12);
+  EXPECT_EQ(derivative[3 * anchor], 0.0);
+  const int centre = mesh.node_sets.at("center").front();
+  EXPECT_LT(derivative[3 * centre + 2], 0.0);  // a lower anchor pulls the dome down
+
+  // Linear in the stiffness: the residual's derivative is the same for any step.
+  const VectorXd small = sensitivity.residual_derivative(stiffness, 1.0, 1e-3);
+  const VectorXd large = sensitivity.residual_derivative(stiffness, 1.0, 0.5);
+  EXPECT_LT((small - large).lpNorm<Eigen::Infinity>(), 1e-8 * large.lpNorm<Eigen::Infinity>());
+  EXPECT_GT(large.lpNorm<Eigen::Infinity>(), 0.0);
+}
+
+TEST(EquilibriumSensitivity, RefusesARunThatDidNotConverge) {
+  const Mesh mesh = tethered_disc();
+  SimulationResult failed;
+  failed.message = "increment below the minimum";
+  EXPECT_EQ(test::config_error_key(
+                [&] { EquilibriumSensitivity(tethered_scenario(1.0, 0.5), mesh, failed); }),
+            "result");
+}
+
+}  // namespace
+}  // namespace valveplan::fem
