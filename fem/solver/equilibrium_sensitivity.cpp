@@ -17,6 +17,22 @@ namespace {
 constexpr double solve_tolerance = 1e-10;
 constexpr int solve_iterations = 400;
 
+// The model of `scenario` under the term activation of its last step (that of a run's last
+// state).
+ModelBuild last_step_model(const Scenario& scenario, const Mesh& mesh) {
+  ModelBuild build = build_model(scenario, mesh);
+  for (const StepDefinition& step : build.steps)
+    for (const auto& [group, active] : step.group_activation)
+      build.model->set_group_active(group, active);
+  return build;
+}
+
+// The terms' state at `state`, under `history` (the filter it was solved under) when given.
+void place_terms(Model* model, const VectorXd& state, const std::vector<TermHistory>& history) {
+  model->update_state(state);
+  if (!history.empty()) model->restore_history(history);
+}
+
 }  // namespace
 
 struct EquilibriumSensitivity::Evaluation {
@@ -26,16 +42,13 @@ struct EquilibriumSensitivity::Evaluation {
 
 EquilibriumSensitivity::Evaluation EquilibriumSensitivity::evaluate_at(
     const Scenario& scenario) const {
-  ModelBuild build = build_model(scenario, mesh_);
+  const ModelBuild build = last_step_model(scenario, mesh_);
   Model& model = *build.model;
-  for (const StepDefinition& step : build.steps)
-    for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
   if (model.free_dofs() != free_dofs_)
     throw ConfigError("parameter", "the scenario at another value constrains other DOFs");
   Evaluation evaluation;
   evaluation.state = model.full_state(free_state_, time_);
-  model.update_state(evaluation.state);
-  if (!history_.empty()) model.restore_history(history_);
+  place_terms(&model, evaluation.state, history_);
   const ModelProblem problem(model, time_);
   problem.evaluate(free_state_, &evaluation.residual, nullptr);
   return evaluation;
@@ -49,15 +62,12 @@ EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const M
   time_ = result.steps.back().end_time;
   history_ = result.history;
   state_ = result.positions.back();
-  ModelBuild build = build_model(scenario, mesh_);
+  const ModelBuild build = last_step_model(scenario, mesh_);
   Model& model = *build.model;
-  for (const StepDefinition& step : build.steps)
-    for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
   VP_CHECK(state_.size() == model.dof_count(), "the result is of another mesh");
   free_dofs_ = model.free_dofs();
   free_state_ = model.free_part(state_);
-  model.update_state(state_);
-  if (!history_.empty()) model.restore_history(history_);
+  place_terms(&model, state_, history_);
   const ModelProblem problem(model, time_);
   VectorXd residual;
   problem.evaluate(free_state_, &residual, &tangent_);
@@ -70,22 +80,26 @@ EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const M
 
 EquilibriumSensitivity::~EquilibriumSensitivity() = default;
 
-VectorXd EquilibriumSensitivity::residual_derivative(const ScenarioOfParameter& scenario_at,
-                                                     double value, double step) const {
+EquilibriumSensitivity::Evaluation EquilibriumSensitivity::difference(
+    const ScenarioOfParameter& scenario_at, double value, double step) const {
   VP_CHECK(step > 0.0, "the parameter's step must be positive");
   const Evaluation minus = evaluate_at(scenario_at(value - step));
   const Evaluation plus = evaluate_at(scenario_at(value + step));
-  return (plus.residual - minus.residual) / (2.0 * step);
+  return {(plus.residual - minus.residual) / (2.0 * step),
+          (plus.state - minus.state) / (2.0 * step)};
+}
+
+VectorXd EquilibriumSensitivity::residual_derivative(const ScenarioOfParameter& scenario_at,
+                                                     double value, double step) const {
+  return difference(scenario_at, value, step).residual;
 }
 
 VectorXd EquilibriumSensitivity::state_derivative(const ScenarioOfParameter& scenario_at,
                                                   double value, double step) const {
-  VP_CHECK(step > 0.0, "the parameter's step must be positive");
-  const Evaluation minus = evaluate_at(scenario_at(value - step));
-  const Evaluation plus = evaluate_at(scenario_at(value + step));
-  const VectorXd rhs = -(plus.residual - minus.residual) / (2.0 * step);
+  const Evaluation derivatives = difference(scenario_at, value, step);
+  const VectorXd rhs = -derivatives.residual;
   // The constrained DOFs' own derivative (zero unless the parameter moves them).
-  VectorXd derivative = (plus.state - minus.state) / (2.0 * step);
+  VectorXd derivative = derivatives.state;
   VectorXd free_derivative = VectorXd::Zero(rhs.size());
   if (rhs.squaredNorm() > 0.0) {
     LinearSolveReport report = linear_solver_.solve_with_held_factor(

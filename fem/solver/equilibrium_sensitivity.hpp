@@ -32,7 +32,7 @@ class EquilibriumSensitivity {
   /// The last state of `result` (a converged run of `scenario` on `mesh`) at its last
   /// step's end, under the terms' history it was solved under (result.history). Throws
   /// ConfigError ("result") for a run that did not converge, and std::runtime_error when
-  /// the tangent cannot be factorized.
+  /// the tangent cannot be factorized. `mesh` must outlive the object.
   EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
                          const SimulationResult& result);
   ~EquilibriumSensitivity();
@@ -62,6 +62,8 @@ class EquilibriumSensitivity {
  private:
   struct Evaluation;
   Evaluation evaluate_at(const Scenario& scenario) const;
+  /// The central differences of an evaluation over value -/+ step.
+  Evaluation difference(const ScenarioOfParameter& scenario_at, double value, double step) const;
 
   const Mesh& mesh_;
   double time_ = 0.0;
