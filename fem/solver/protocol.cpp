@@ -336,6 +336,25 @@ NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOption
 // fails.
 const StepDefinition support_transition{"support move", 1.0, 1.0, 1.0 / 1024.0, 1.0, {}};
 
+// A share of a support move whose first iterate (the start's free DOFs, the supports moved
+// by that share) has a residual this many times the forces in balance at the start
+// (ModelProblem::force_scale) is cut back untried: the Lee-Sacks exponential makes such
+// residuals astronomical where the move crushes the elements next to the supports, and no
+// pseudo-transient solve recovered from one. Measured 2026-12-24:
+// - the dilated valve warm-started from 20 % to 10 % dilation (`valveplan-bench-closure
+//   --valve builtin:dilated --set "dilation_percent = 10" --start-state ...
+//   --start-history off`; the annulus and the reference both move): shares 1, 1/2 and 1/4
+//   began at |r| 2e118, 6e9 and 7e131 N against 15 N in balance at the start, and cost 300,
+//   12 and 300 pseudo-transient steps before failing; 1/8 began at 5.6 N and converged in
+//   32. Untried, the 1e118 and 1e131 shares cost nothing: 378 steps in all, 55 s, against
+//   901, 86 s (cold: 219, 29 s);
+// - the disc of SupportTransition.*: shares 1 and 1/2 at 1e136 and 6e84 N against 1.3 N
+//   (209 and 211 Newton iterations to fail), while 5/8 began at 5e12 N and converged: so
+//   the bound is far above what a solve can recover from, not at the first sign of trouble;
+// - a legitimate jump starts within the start's forces: the papillary tips 10 mm deeper,
+//   0.74 N against 2.0 N.
+constexpr double max_transition_force_ratio = 1e20;
+
 // Newton solves of one static increment, each from the last one's solution, while the
 // terms admit pairs at it (see solve_increment).
 constexpr int max_admission_rounds = 10;
@@ -451,6 +470,8 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                    const SteppingOptions& options, SolverWorkspace* workspace,
                                    double time, VectorXd* y) {
   VP_CHECK(offsets.size() == model.dof_count(), "support offsets of the wrong size");
+  model.set_constraint_offsets(offsets);
+  const double start_forces = ModelProblem(model, time).force_scale(*y);
   double share = 0.0;
   const StepOutcome outcome = advance(
       support_transition, options, "the support move's share", &share, y,
@@ -458,6 +479,20 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
         model.set_constraint_offsets((1.0 - target) * offsets);
         record->time = time;
         record->support_share = target;
+        // A share whose first iterate is out of all proportion to the start's forces is cut
+        // back untried (see max_transition_force_ratio).
+        VectorXd residual;
+        ModelProblem(model, time).evaluate(*trial, &residual, nullptr);
+        const double first = residual.norm();
+        if (!(first <= max_transition_force_ratio * start_forces)) {
+          record->newton.status = NewtonStatus::inadmissible_start;
+          record->newton.residual = first;
+          record->newton.message = "the move's first iterate has |r| = " + std::to_string(first) +
+                                   " N, over " + std::to_string(max_transition_force_ratio) +
+                                   " times the forces in balance at the start (" +
+                                   std::to_string(start_forces) + " N): cut back untried";
+          return;
+        }
         record->newton = solve_increment(model, time, options, workspace, trial,
                                          &record->iterations, &record->rounds);
       },

@@ -1,7 +1,8 @@
 // A warm start whose supports the scenario puts elsewhere (SimulationStart, a support
 // transition): the inflated disc of the verification case, started again with its rim
 // translated by several element sizes, cannot take the move in one jump (the rim's
-// elements invert) and is brought there in cut-back shares of it, to the start translated
+// elements are crushed; such a share is cut back without a solve) and is brought there in
+// cut-back shares of it, to the start translated
 // rigidly (pressure follows the surface, so the equilibrium moves with its supports); a
 // small move is taken whole; a start in place moves nothing.
 #include <gtest/gtest.h>
@@ -54,6 +55,11 @@ TEST(SupportTransition, AMoveTooLargeForOneJumpIsCutBackToTheTranslatedEquilibri
   ASSERT_TRUE(warm.attempts.front().support_share.has_value());
   EXPECT_EQ(*warm.attempts.front().support_share, 1.0);
   EXPECT_FALSE(warm.attempts.front().accepted);
+  // Its first iterate crushes the rim's elements (|r| ~1e136 N against ~1 N in balance):
+  // cut back untried, where a solve spent 209 Newton iterations failing.
+  EXPECT_EQ(warm.attempts.front().iterations, 0);
+  EXPECT_EQ(warm.attempts.front().newton.status, NewtonStatus::inadmissible_start);
+  EXPECT_GT(warm.attempts.front().newton.residual, 1e20);
   EXPECT_GT(warm.result.steps.front().failed_increments, 0);
   // Shares rise to the whole move, which ends the step (a start at its end).
   double share = 0.0;
