@@ -146,6 +146,16 @@ TEST(Protocol, AStartStateIsSolvedFromWhereItIs) {
   ASSERT_EQ(later.steps.size(), 1u);
   EXPECT_EQ(later.steps[0].name, "unload");
   EXPECT_NEAR(later.positions[0][3 * center + 2], 0.0, 1e-6);
+  // ... with the rim moved too: the transition, then the step's own increments to its end.
+  SimulationStart later_moved = start;
+  for (int node : rim) later_moved.positions[3 * node + 1] -= 0.05;
+  const SimulationResult moved_later = simulate(s, mesh, {}, &later_moved);
+  ASSERT_TRUE(moved_later.converged) << moved_later.message;
+  ASSERT_EQ(moved_later.steps.size(), 1u);
+  EXPECT_EQ(moved_later.steps[0].increments, later.steps[0].increments + 1);
+  EXPECT_EQ(moved_later.steps[0].end_time, 2.0);
+  EXPECT_NEAR(moved_later.positions[0][3 * center + 2], 0.0, 1e-6);
+  for (int node : rim) EXPECT_EQ(moved_later.positions[0][3 * node + 1], mesh.nodes[node][1]);
 }
 
 TEST(Protocol, FailedIncrementsAreCutBackAndTheStepStillConverges) {
