@@ -100,20 +100,32 @@ VectorXd EquilibriumSensitivity::state_derivative(const ScenarioOfParameter& sce
   const VectorXd rhs = -derivatives.residual;
   // The constrained DOFs' own derivative (zero unless the parameter moves them).
   VectorXd derivative = derivatives.state;
-  VectorXd free_derivative = VectorXd::Zero(rhs.size());
-  if (rhs.squaredNorm() > 0.0) {
-    LinearSolveReport report = linear_solver_.solve_with_held_factor(
-        tangent_, rhs, &free_derivative, solve_tolerance, solve_iterations);
-    // A non-symmetric tangent's own solve: GMRES, then UMFPACK LU when that stagnates (a
-    // symmetric one's would be of the shifted matrix).
-    if (!report.ok && !symmetric_) report = linear_solver_.solve(rhs, &free_derivative);
-    if (!report.ok)
-      throw std::runtime_error("the solve with the equilibrium's tangent failed: " +
-                               report.message);
-  }
+  const VectorXd free_derivative = solve_with(tangent_, rhs, false);
   for (std::size_t i = 0; i < free_dofs_.size(); ++i)
     derivative[free_dofs_[i]] = free_derivative[static_cast<int>(i)];
   return derivative;
+}
+
+VectorXd EquilibriumSensitivity::adjoint(const VectorXd& free_gradient) const {
+  VP_CHECK(free_gradient.size() == tangent_.rows(), "the gradient is not of the free DOFs");
+  if (symmetric_) return solve_with(tangent_, free_gradient, false);
+  const SparseMatrix transposed = tangent_.transpose();
+  return solve_with(transposed, free_gradient, true);
+}
+
+VectorXd EquilibriumSensitivity::solve_with(const SparseMatrix& matrix, const VectorXd& rhs,
+                                            bool transposed) const {
+  VectorXd solution = VectorXd::Zero(rhs.size());
+  if (rhs.squaredNorm() == 0.0) return solution;
+  // The factor is of the symmetric part, which the transpose shares.
+  LinearSolveReport report = linear_solver_.solve_with_held_factor(
+      matrix, rhs, &solution, solve_tolerance, solve_iterations);
+  // A non-symmetric tangent's own solve: GMRES, then UMFPACK LU when that stagnates (a
+  // symmetric one's would be of the shifted matrix; the held solve has no transpose).
+  if (!report.ok && !symmetric_ && !transposed) report = linear_solver_.solve(rhs, &solution);
+  if (!report.ok)
+    throw std::runtime_error("the solve with the equilibrium's tangent failed: " + report.message);
+  return solution;
 }
 
 }  // namespace valveplan::fem

@@ -8,7 +8,9 @@
 // under): exact to rounding for a parameter the energy is linear in (a chord group's
 // stiffness), O(h^2) otherwise, and it costs two residual evaluations, not two solves.
 // A parameter that moves constrained DOFs (a prescribed displacement) contributes their
-// own derivative, by the same differences of where the models put them.
+// own derivative, by the same differences of where the models put them. For one scalar
+// of the state and many parameters, the adjoint K^T lambda = dJ/dy gives every dJ/dp from
+// one solve.
 #pragma once
 
 #include <functional>
@@ -50,13 +52,21 @@ class EquilibriumSensitivity {
   VectorXd residual_derivative(const ScenarioOfParameter& scenario_at, double value,
                                double step) const;
 
+  /// The adjoint of a scalar J(x) (a chord's tension, a node's height): lambda with
+  /// K^T lambda = dJ/dy (its gradient on the free DOFs), so that for every parameter
+  ///     dJ/dp = (the explicit dJ/dp) - lambda . dr/dp
+  /// from this one solve, where state_derivative would take one per parameter (many chord
+  /// groups, one objective). Throws std::runtime_error when the solve fails.
+  VectorXd adjoint(const VectorXd& free_gradient) const;
+
   /// The factorization of the tangent: for further solves with it (a parameter's
   /// derivative of another quantity by an adjoint solve).
   const LinearSolver& linear_solver() const { return linear_solver_; }
   const LinearSolveReport& factorization() const { return factorization_; }
   const SparseMatrix& tangent() const { return tangent_; }
-  /// The state's free DOFs and full DOF vector.
+  /// The state's free DOFs and full DOF vector; the full index of each free DOF.
   const VectorXd& free_state() const { return free_state_; }
+  const std::vector<int>& free_dofs() const { return free_dofs_; }
   const VectorXd& state() const { return state_; }
 
  private:
@@ -73,6 +83,8 @@ class EquilibriumSensitivity {
   std::vector<int> free_dofs_;
   SparseMatrix tangent_;
   bool symmetric_ = true;
+  /// Solves `matrix` z = rhs (the tangent or its transpose) with the held factor.
+  VectorXd solve_with(const SparseMatrix& matrix, const VectorXd& rhs, bool transposed) const;
   LinearSolver linear_solver_;
   LinearSolveReport factorization_;
 };

@@ -3,9 +3,15 @@
 // (x(p + h) - x(p - h)) / 2h of two warm-started re-solves, for the pressure on two sheets
 // in contact (under the contact pair filter carried), for the stiffness of a chord that
 // holds an inflated disc down, and for the prescribed displacement of that chord's anchor
-// (a parameter that moves a constrained DOF). The residual's derivative of a parameter the
+// (a parameter that moves a constrained DOF); the adjoint of the centre's height gives the
+// same derivatives as the forward solves. The residual's derivative of a parameter the
 // energy is linear in does not depend on the difference step.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include "fem/core/shape_meshes.hpp"
 #include "fem/solver/equilibrium_sensitivity.hpp"
@@ -44,12 +50,40 @@ void expect_derivative_matches_resolves(const ScenarioOfParameter& scenario_at, 
       << "|dx/dp| " << scale;
 }
 
+// d x[dof] / dp by the adjoint of x[dof] (one solve, -lambda . dr/dp) against the forward
+// solve of each parameter (at its value, difference step 0.01).
+void expect_adjoint_matches_forward(
+    const EquilibriumSensitivity& sensitivity, int dof,
+    const std::vector<std::pair<const ScenarioOfParameter*, double>>& parameters) {
+  const std::vector<int>& free = sensitivity.free_dofs();
+  const auto found = std::find(free.begin(), free.end(), dof);
+  ASSERT_NE(found, free.end());
+  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
+  gradient[static_cast<int>(found - free.begin())] = 1.0;
+  const VectorXd lambda = sensitivity.adjoint(gradient);
+  for (const auto& [parameter, value] : parameters) {
+    const double forward = sensitivity.state_derivative(*parameter, value, 0.01)[dof];
+    const double by_adjoint = -lambda.dot(sensitivity.residual_derivative(*parameter, value, 0.01));
+    EXPECT_NEAR(by_adjoint, forward, 1e-8 * std::abs(forward));
+    EXPECT_GT(std::abs(forward), 1e-6);
+  }
+}
+
 TEST(EquilibriumSensitivity, PressureOnSheetsInContactMatchesResolves) {
   const Mesh mesh = test::parallel_sheets_mesh(2.0, 0.125, 0.45, ElementShape::quad);
   const ScenarioOfParameter pressed = [](double kpa) {
     return test::parallel_sheets_scenario(kpa);
   };
   expect_derivative_matches_resolves(pressed, 13.332, 0.01, mesh, 1e-5);
+
+  // The adjoint of a corner of the top sheet. Its tangent is nearly symmetric (the edges'
+  // in-plane DOFs are fixed), so this checks the formula; the transpose matters on the
+  // valve, whose leaflets have free edges (ValveClosureSlow: 9 % off with K for K^T).
+  const SimulationResult base = simulate(pressed(13.332), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity sensitivity(pressed(13.332), mesh, base);
+  const int corner = mesh.node_sets.at("top_nodes").front();
+  expect_adjoint_matches_forward(sensitivity, 3 * corner + 2, {{&pressed, 13.332}});
 }
 
 // The inflation disc with a chord from its centre to an anchor 5 mm below it.
@@ -93,6 +127,10 @@ TEST(EquilibriumSensitivity, ChordStiffnessAndAnchorMatchResolves) {
   EXPECT_EQ(derivative[3 * anchor], 0.0);
   const int centre = mesh.node_sets.at("center").front();
   EXPECT_LT(derivative[3 * centre + 2], 0.0);  // a lower anchor pulls the dome down
+
+  // The adjoint of the centre's height gives its derivative in each parameter from one
+  // solve, as the forward solve gives it per parameter.
+  expect_adjoint_matches_forward(sensitivity, 3 * centre + 2, {{&stiffness, 1.0}, {&drop, 0.5}});
 
   // Linear in the stiffness: the residual's derivative is the same for any step.
   const VectorXd small = sensitivity.residual_derivative(stiffness, 1.0, 1e-3);

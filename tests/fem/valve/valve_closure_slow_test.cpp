@@ -283,6 +283,20 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
               scale, (derivative - differences).lpNorm<Eigen::Infinity>() / scale);
   EXPECT_GT(scale, 1.0);
   EXPECT_LT((derivative - differences).lpNorm<Eigen::Infinity>(), 1e-3 * scale);
+  // The adjoint of the DOF that moves most gives the same derivative from the transposed
+  // tangent (not symmetric here: the follower pressure on leaflets with free edges).
+  Eigen::Index moved = 0;
+  derivative.cwiseAbs().maxCoeff(&moved);
+  const std::vector<int>& free = sensitivity.free_dofs();
+  const auto found = std::find(free.begin(), free.end(), static_cast<int>(moved));
+  ASSERT_NE(found, free.end());
+  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
+  gradient[static_cast<int>(found - free.begin())] = 1.0;
+  const double by_adjoint =
+      -sensitivity.adjoint(gradient).dot(sensitivity.residual_derivative(p2_stiffness, k, 1e-4));
+  std::printf("prolapse, the adjoint of DOF %d: %.6f against the forward %.6f\n",
+              static_cast<int>(moved), by_adjoint, derivative[moved]);
+  EXPECT_NEAR(by_adjoint, derivative[moved], 1e-6 * std::abs(derivative[moved]));
 }
 
 TEST(ValveClosureSlow, NormalValveCloses) {
