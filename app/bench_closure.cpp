@@ -85,9 +85,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// --scenario: a file that cannot be read or is not a valid scenario ends the benchmark
-// with its reason (exit 2), as `valveplan simulate` would refuse it.
-// The text of a scenario file read_scenario_or_exit has read.
+// The text of a scenario file read_scenario_or_exit has read (for the result files'
+// provenance).
 std::string text_of(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
@@ -95,6 +94,8 @@ std::string text_of(const std::string& file) {
   return text.str();
 }
 
+// --scenario: a file that cannot be read or is not a valid scenario ends the benchmark
+// with its reason (exit 2), as `valveplan simulate` would refuse it.
 Scenario read_scenario_or_exit(const std::string& file) {
   try {
     return read_scenario(file);
