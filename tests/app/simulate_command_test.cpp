@@ -381,6 +381,18 @@ TEST_F(ProgramTest, AWarmStartGoesOnFromAnEarlierResult) {
                               (folder_ / "harder").string() + " --start " + output_.string());
   ASSERT_EQ(more.exit_code, 0) << more.err;
   EXPECT_GT(summary_in(folder_ / "harder")["newton_iterations"].get<int>(), 0);
+  // So does one whose edge the scenario raises: the start's edge is brought there first
+  // (a support move, logged), and the run converges with it in place.
+  const std::filesystem::path raised =
+      write("raised.toml",
+            "mesh = \"plate.inp\"\n[[boundary]]\nnode_set = \"edge\"\ndisplacement = [0, 0, 0.05]\n"
+            "[pressure]\nvalue_kpa = 10\n");
+  const ProgramRun moved =
+      run("simulate " + raised.string() + " --out " + (folder_ / "raised").string() + " --start " +
+          output_.string() + " --verbose");
+  ASSERT_EQ(moved.exit_code, 0) << moved.err;
+  EXPECT_NE(moved.err.find("support move to 1 of the start's"), std::string::npos) << moved.err;
+  EXPECT_EQ(summary_in(folder_ / "raised")["status"], "converged");
 
   // Refused before anything is written: no result there, another mesh, a failed run.
   const auto refused = [&](const std::filesystem::path& scenario_file,
