@@ -49,12 +49,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -83,26 +80,6 @@ using valveplan::app::print_time_shares;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// The text of a scenario file read_scenario_or_exit has read (for the result files'
-// provenance).
-std::string text_of(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// --scenario: a file that cannot be read or is not a valid scenario ends the benchmark
-// with its reason (exit 2), as `valveplan simulate` would refuse it.
-Scenario read_scenario_or_exit(const std::string& file) {
-  try {
-    return read_scenario(file);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "valveplan-bench-closure: %s\n", error.what());
-    std::exit(2);
-  }
 }
 
 // Where a step's largest move is: the node's metrics region (the first, in name order, of
@@ -443,11 +420,14 @@ int run_benchmark(int argc, char** argv) {
   const std::string composed = "valve = \"" + valve_name +
                                "\"\n[generator]\nmesh_size = " + std::to_string(mesh_size) + "\n" +
                                settings;
-  Scenario scenario = scenario_file.empty() ? parse_scenario(composed, "bench_closure.toml")
-                                            : read_scenario_or_exit(scenario_file);
+  // A --scenario file that cannot be read or is not a valid scenario ends the benchmark
+  // with its reason (exit 2, benchmark_main), as `valveplan simulate` would refuse it.
+  const std::string given = scenario_file.empty() ? composed : read_scenario_text(scenario_file);
+  Scenario scenario =
+      parse_scenario(given, scenario_file.empty() ? "bench_closure.toml" : scenario_file);
   std::string scenario_text = "# valveplan-bench-closure";
   for (int i = 1; i < argc; ++i) scenario_text += std::string(" ") + argv[i];
-  scenario_text += "\n" + (scenario_file.empty() ? composed : text_of(scenario_file));
+  scenario_text += "\n" + given;
   if (!scenario_file.empty()) {
     if (!scenario.valve) {
       std::fprintf(stderr, "valveplan-bench-closure: %s is not a valve scenario (no `valve`)\n",

@@ -1,7 +1,6 @@
 // The simulate subcommand (see the header).
 #include "app/simulate_command.hpp"
 
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <system_error>
@@ -19,20 +18,6 @@
 
 namespace valveplan::app {
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::error_code error;
-  if (!std::filesystem::exists(file, error))
-    throw fem::InputError(file.string(), 0, "scenario file does not exist");
-  if (std::filesystem::is_directory(file, error))
-    throw fem::InputError(file.string(), 0, "scenario path is a directory, not a file");
-  std::ifstream input(file, std::ios::binary);
-  if (!input) throw fem::InputError(file.string(), 0, "cannot open the scenario file for reading");
-  std::ostringstream text;
-  text << input.rdbuf();
-  if (input.bad()) throw fem::InputError(file.string(), 0, "read error");
-  return text.str();
-}
 
 /// Creates `directory` (and missing parents); returns the topmost folder created, empty
 /// when it existed. Throws OutputError when it cannot, or when the path is not a folder.
@@ -84,7 +69,7 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
   if (std::filesystem::exists(options.output, error) &&
       !std::filesystem::is_directory(options.output, error))
     throw fem::InputError(options.output.string(), 0, "output path exists and is not a folder");
-  const std::string text = read_text(options.scenario);
+  const std::string text = fem::read_scenario_text(options.scenario);
   fem::Scenario scenario = fem::parse_scenario(text, options.scenario);
   log.detail("read scenario " + options.scenario.string(),
              {{"scenario", options.scenario.string()}});

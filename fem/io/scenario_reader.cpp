@@ -563,7 +563,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   return scenario;
 }
 
-Scenario read_scenario(const std::filesystem::path& file) {
+std::string read_scenario_text(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::exists(file, error))
     throw InputError(file.string(), 0, "scenario file does not exist");
@@ -574,7 +574,11 @@ Scenario read_scenario(const std::filesystem::path& file) {
   std::ostringstream text;
   text << input.rdbuf();
   if (input.bad()) throw InputError(file.string(), 0, "read error");
-  return parse_scenario(text.str(), file);
+  return text.str();
+}
+
+Scenario read_scenario(const std::filesystem::path& file) {
+  return parse_scenario(read_scenario_text(file), file);
 }
 
 }  // namespace valveplan::fem

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "fem/io/scenario.hpp"
@@ -17,6 +18,11 @@ namespace valveplan::fem {
 /// scenario alone allows (ranges, curve names, step times); names of mesh sets are
 /// checked later against the mesh by validate_scenario().
 Scenario read_scenario(const std::filesystem::path& file);
+
+/// The text of a scenario file, as read_scenario reads it (for a caller that keeps the text
+/// too: the results' provenance). Throws InputError(file, 0, ...) when it does not exist, is
+/// a folder, or cannot be read.
+std::string read_scenario_text(const std::filesystem::path& file);
 
 /// Same as read_scenario on the text of a scenario; `file` is where it came from (used for
 /// messages and to resolve the mesh path).
