@@ -51,7 +51,6 @@ class Model {
   /// DOFs' entries are not used; empty = none): the supports of a start state on their way
   /// to the scenario's (run_support_transition). Throws std::logic_error for another size.
   void set_constraint_offsets(VectorXd offsets);
-  const VectorXd& constraint_offsets() const { return constraint_offsets_; }
   /// Free part of a full state.
   VectorXd free_part(const VectorXd& x) const;
 
