@@ -497,8 +497,7 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                          &record->iterations, &record->rounds);
       },
       [&](double) { model.update_state(model.full_state(*y, time)); });
-  model.set_constraint_offsets((1.0 - share) * offsets);
-  if (outcome.converged) model.set_constraint_offsets({});
+  model.set_constraint_offsets(outcome.converged ? VectorXd() : VectorXd((1.0 - share) * offsets));
   return outcome;
 }
 

@@ -157,10 +157,11 @@ StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOpt
 /// each solved at `time` as an increment of run_step is, the terms' state updated after
 /// each. A share whose first iterate has a residual beyond 1e20 times the forces in
 /// balance at the start (a move that crushes the elements at the supports) is cut back
-/// without a solve (NewtonStatus::inadmissible_start; protocol.cpp says why the bound). On entry *y
-/// is the start's free part, the model's offsets `offsets` and its terms' state that of the start.
-/// On success the model's offsets are cleared and *y is the equilibrium at `time`; on failure they
-/// stay at the last converged share (the outcome's end_time) and *y holds that state.
+/// without a solve (NewtonStatus::inadmissible_start; protocol.cpp says why the bound).
+/// On entry *y is the start's free part and the terms' state that of the start (updated with
+/// the supports where it has them); the model's offsets are set to `offsets` here. On success
+/// they are cleared and *y is the equilibrium at `time`; on failure they stay at the last
+/// converged share (the outcome's end_time) and *y holds that state.
 StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                    const SteppingOptions& options, SolverWorkspace* workspace,
                                    double time, VectorXd* y);
