@@ -37,7 +37,7 @@
 // (fem/valve/state_transfer.hpp) and solved there from it at full load (SimulationStart at
 // the last step's end), down to the benchmarked mesh. The wall counts every level; the
 // time shares and the step summary are the last level's. It reaches the ramp's
-// equilibrium, in no fewer steps (README, "Closure benchmark").
+// equilibrium, in no fewer steps (docs/closure_history.md, "Closure benchmark, 2026-12-24").
 // --start-state FILE solves the closure at full load from the last state of a result file
 // (--save-state, --out, or `valveplan simulate`) of the same valve and mesh instead
 // (SimulationStart, fem/io/restart_reader.hpp), with the terms' history written with it

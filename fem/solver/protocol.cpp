@@ -60,12 +60,13 @@ constexpr double held_factor_tightening = 1e-2;
 constexpr double max_admitting_growth = 1e3;
 
 // The energy step control (StepControl::energy), measured on the valve closures
-// (`valveplan-bench-closure`, 2026-12-24; README, "Closure benchmark"). A step's quadratic
-// model, m(s) = g.s + s.K s / 2 with K the undamped tangent, predicted the energy's change
-// within 1 % on most steps of the prolapse closure, where the residual's norm rose and fell
-// in a 2-cycle: the norm, dominated by the stiff membrane, is a poor judge of progress along
-// the soft free edges. So the control judges a step by rho = (energy change) / m(s), as a
-// trust region does (Conn, Gould & Toint 2000, "Trust-Region Methods", SIAM, ch. 6):
+// (`valveplan-bench-closure`, 2026-12-24; docs/closure_history.md, "Closure benchmark,
+// 2026-12-24"). A step's quadratic model, m(s) = g.s + s.K s / 2 with K the undamped tangent,
+// predicted the energy's change within 1 % on most steps of the prolapse closure, where the
+// residual's norm rose and fell in a 2-cycle: the norm, dominated by the stiff membrane, is a poor
+// judge of progress along the soft free edges. So the control judges a step by rho = (energy
+// change) / m(s), as a trust region does (Conn, Gould & Toint 2000, "Trust-Region Methods", SIAM,
+// ch. 6):
 //  - the change: the conservative terms' energies exactly, at the iterate re-evaluated
 //    under the candidate's filter when pairs were admitted there (has_iterate_filter); the
 //    follower pressure, which has no energy, by its work over the step by the trapezoid
