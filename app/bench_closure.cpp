@@ -18,7 +18,7 @@
 // Every run prints the coaptation gap on cuts, an orifice estimate independent of the ROA
 // (fem/metrics/coaptation_gap.hpp). --roa-variants on also prints the ROA with the metric's
 // own parameters moved (patch h/2 and 2h, shrink step 0.3 and 0.8, 17 rays per cone).
-// --save-state FILE writes the closed run as a result file (result.h5's format,
+// --save-state FILE writes the closed run, when it converged, as a result file (result.h5's format,
 // fem/io/result_writer.hpp: the closed state and the terms' history in /restart, so
 // `valveplan simulate --start FILE` reads it too; --out DIR writes the same as DIR/result.h5
 // with the summary); --load-state FILE (a result file, or a folder holding result.h5, of the
@@ -458,11 +458,15 @@ int run_benchmark(int argc, char** argv) {
       for (const double a : lengths)
         if (a < 1.0) shortened.push_back(a);
       std::sort(shortened.begin(), shortened.end());
+      if (r.support_share)  // a share of a warm start's support move, at the start's time
+        std::printf("  support move to %.5f of the start's (share %.2e)", *r.support_share,
+                    r.increment);
+      else
+        std::printf("  t %.5f dt %.2e", r.time, r.increment);
       std::printf(
-          "  t %.5f dt %.2e %s: %d Newton (%d rounds, %zu accepted, %zu shortened, median "
+          " %s: %d Newton (%d rounds, %zu accepted, %zu shortened, median "
           "%.2g), |r| %.2e %s [%.1f s]\n",
-          r.time, r.increment, r.accepted ? "accepted" : "CUT", r.iterations, r.rounds,
-          lengths.size(), shortened.size(),
+          r.accepted ? "accepted" : "CUT", r.iterations, r.rounds, lengths.size(), shortened.size(),
           shortened.empty() ? 1.0 : shortened[shortened.size() / 2], r.newton.residual,
           r.newton.message.c_str(), seconds_since(start));
       std::printf("    |r|:");
@@ -516,6 +520,14 @@ int run_benchmark(int argc, char** argv) {
     std::fprintf(stderr, "valveplan-bench-closure: cannot write %s\n", trace_file.c_str());
     return 3;
   }
+  if (!save_state.empty()) {
+    // Only a converged state is worth starting from; the bench says so instead.
+    if (result.converged)
+      write_result_hdf5(save_state, scenario, scenario_text, valve.mesh, result,
+                        input_files(scenario));
+    else
+      std::printf("  --save-state: %s not written, the run did not converge\n", save_state.c_str());
+  }
   if (!result.metrics.empty()) {
     const ClinicalMetrics& m = result.metrics.back();
     std::printf(
@@ -533,9 +545,6 @@ int run_benchmark(int argc, char** argv) {
                   local.y(), local.z());
     }
     const VectorXd& x = result.positions.back();
-    if (!save_state.empty())
-      write_result_hdf5(save_state, scenario, scenario_text, valve.mesh, result,
-                        input_files(scenario));
     double highest = -1e300;
     for (int e : valve.mesh.shell_sets.at("P2"))
       for (int k = 0; k < valve.mesh.shells[e].node_count(); ++k)

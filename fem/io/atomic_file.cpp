@@ -56,23 +56,32 @@ void write_text_atomically(const std::filesystem::path& target, std::string_view
 }
 
 void write_texts_atomically(const std::vector<TextFile>& files) {
+  // A target that is a folder would fail its rename after the earlier ones had replaced
+  // theirs: refused before anything is written.
+  for (const TextFile& file : files) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file.target, ignored))
+      throw OutputError("cannot write " + file.target.string() + ": it is a folder");
+  }
   std::vector<std::filesystem::path> temporaries;
+  temporaries.reserve(files.size());
+  auto remove_from = [&](std::size_t first) {
+    std::error_code ignored;
+    for (std::size_t k = first; k < temporaries.size(); ++k)
+      std::filesystem::remove(temporaries[k], ignored);
+  };
   try {
     for (const TextFile& file : files)
       temporaries.push_back(write_temporary(file.target, file.text));
-  } catch (const OutputError&) {
-    std::error_code ignored;
-    for (const std::filesystem::path& temporary : temporaries)
-      std::filesystem::remove(temporary, ignored);
+  } catch (...) {
+    remove_from(0);
     throw;
   }
   for (std::size_t k = 0; k < files.size(); ++k) {
     try {
       commit_temporary(temporaries[k], files[k].target);
-    } catch (const OutputError&) {
-      std::error_code ignored;
-      for (std::size_t rest = k + 1; rest < files.size(); ++rest)
-        std::filesystem::remove(temporaries[rest], ignored);
+    } catch (...) {
+      remove_from(k + 1);
       throw;
     }
   }

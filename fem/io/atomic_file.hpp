@@ -36,10 +36,12 @@ struct TextFile {
 
 /// Writes several files as one output (a mesh and its side file): each text to a temporary
 /// file beside its target, flushed to disk, and only once every one is written, renames
-/// them over their targets in order. A failure while writing (a folder missing, the disk
-/// full) removes the temporaries and leaves every target untouched; a rename fails only if
-/// the folder is removed or replaced meanwhile, and leaves the earlier targets replaced.
-/// Throws OutputError naming the file.
+/// them over their targets in order. A target that is a folder is refused before anything
+/// is written. A failure while writing (a folder missing, the disk full) removes the
+/// temporaries and leaves every target untouched. A rename can then fail only if something
+/// else changes the folder or a target meanwhile (another process); that leaves the earlier
+/// targets replaced and the later ones untouched, so the files are a pair only if no one
+/// else writes there at the same time. Throws OutputError naming the file.
 void write_texts_atomically(const std::vector<TextFile>& files);
 
 }  // namespace valveplan::fem

@@ -1,6 +1,8 @@
 // Sensitivities of a converged equilibrium (see the header).
 #include "fem/solver/equilibrium_sensitivity.hpp"
 
+#include <Eigen/UmfPackSupport>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +18,11 @@ namespace {
 // one where it factored as it is.
 constexpr double solve_tolerance = 1e-10;
 constexpr int solve_iterations = 400;
+
+// The state must balance the scenario's forces to this fraction of them (a run converges
+// to 1e-8 of them, SteppingOptions::relative_tolerance): a state of another scenario, or
+// of another history, would give derivatives of nothing.
+constexpr double equilibrium_tolerance = 1e-6;
 
 // The model of `scenario` under the term activation of its last step (that of a run's last
 // state).
@@ -50,7 +57,11 @@ EquilibriumSensitivity::Evaluation EquilibriumSensitivity::evaluate_at(
   evaluation.state = model.full_state(free_state_, time_);
   place_terms(&model, evaluation.state, history_);
   const ModelProblem problem(model, time_);
-  problem.evaluate(free_state_, &evaluation.residual, nullptr);
+  const double energy = problem.evaluate(free_state_, &evaluation.residual, nullptr);
+  if (!std::isfinite(energy) || !evaluation.residual.allFinite())
+    throw ConfigError("parameter",
+                      "the state is inadmissible in the scenario at another value of the "
+                      "parameter (infinite energy): take a smaller step");
   return evaluation;
 }
 
@@ -64,13 +75,23 @@ EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const M
   state_ = result.positions.back();
   const ModelBuild build = last_step_model(scenario, mesh_);
   Model& model = *build.model;
-  VP_CHECK(state_.size() == model.dof_count(), "the result is of another mesh");
+  if (state_.size() != model.dof_count())
+    throw ConfigError("result", "the result is of another mesh (" + std::to_string(state_.size()) +
+                                    " DOFs against the model's " +
+                                    std::to_string(model.dof_count()) + ")");
   free_dofs_ = model.free_dofs();
   free_state_ = model.free_part(state_);
   place_terms(&model, state_, history_);
   const ModelProblem problem(model, time_);
   VectorXd residual;
-  problem.evaluate(free_state_, &residual, &tangent_);
+  const double energy = problem.evaluate(free_state_, &residual, &tangent_);
+  const double forces = problem.force_scale(free_state_);
+  if (!std::isfinite(energy) || !(residual.norm() <= equilibrium_tolerance * forces))
+    throw ConfigError("result",
+                      "the result's last state is not an equilibrium of the scenario "
+                      "(|r| = " +
+                          std::to_string(residual.norm()) + " N against forces of " +
+                          std::to_string(forces) + " N): the result of another scenario?");
   symmetric_ = problem.is_symmetric();
   factorization_ = linear_solver_.factorize(tangent_, symmetric_);
   if (!factorization_.ok)
@@ -117,6 +138,22 @@ VectorXd EquilibriumSensitivity::solve_with(const SparseMatrix& matrix, const Ve
                                             bool transposed) const {
   VectorXd solution = VectorXd::Zero(rhs.size());
   if (rhs.squaredNorm() == 0.0) return solution;
+  if (factorization_.used_lu) {
+    // No Cholesky factor to precondition with (the tangent was too indefinite to shift):
+    // the LU factorization solves K exactly, and K^T by its own LU.
+    if (!transposed || symmetric_) {
+      const LinearSolveReport report = linear_solver_.solve(rhs, &solution);
+      if (!report.ok)
+        throw std::runtime_error("the LU solve with the equilibrium's tangent failed: " +
+                                 report.message);
+      return solution;
+    }
+    const Eigen::UmfPackLU<SparseMatrix> lu(matrix);
+    if (lu.info() == Eigen::Success) solution = lu.solve(rhs);
+    if (lu.info() != Eigen::Success || !solution.allFinite())
+      throw std::runtime_error("the LU solve with the equilibrium's transposed tangent failed");
+    return solution;
+  }
   // The factor is of the symmetric part, which the transpose shares.
   LinearSolveReport report = linear_solver_.solve_with_held_factor(
       matrix, rhs, &solution, solve_tolerance, solve_iterations);

@@ -27,14 +27,17 @@ namespace valveplan::fem {
 using ScenarioOfParameter = std::function<Scenario(double p)>;
 
 /// The tangent of one converged state, factorized once, and the state's derivatives.
-/// Holds its own model (built from the scenario) and factorization: not shared between
-/// threads, cheap to build again for another state.
+/// Holds the state, its tangent and the tangent's factorization, not a model: each
+/// residual difference builds the scenario's model at p - h and at p + h anew (two model
+/// builds per parameter, the contact term's set-up included). Not shared between threads.
 class EquilibriumSensitivity {
  public:
   /// The last state of `result` (a converged run of `scenario` on `mesh`) at its last
   /// step's end, under the terms' history it was solved under (result.history). Throws
-  /// ConfigError ("result") for a run that did not converge, and std::runtime_error when
-  /// the tangent cannot be factorized. `mesh` must outlive the object.
+  /// ConfigError ("result") for a run that did not converge, of another mesh, or whose
+  /// state does not balance the scenario's forces (to 1e-6 of them), and
+  /// std::runtime_error when the tangent cannot be factorized. `mesh` must outlive the
+  /// object.
   EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
                          const SimulationResult& result);
   ~EquilibriumSensitivity();
@@ -44,7 +47,9 @@ class EquilibriumSensitivity {
   /// dx/dp at the state [mm per unit of p], a full DOF vector, for the parameter
   /// `scenario_at` sets, at its value `value`, with the residual's differences over
   /// `value` -/+ `step`. `scenario_at(value)` must be the scenario the state was solved
-  /// for. Throws std::runtime_error when the solve with the tangent fails.
+  /// for (the constructor checked its own scenario's balance, not this one's). Throws
+  /// ConfigError ("parameter") when the state is inadmissible at value -/+ step, and
+  /// std::runtime_error when the solve with the tangent fails.
   VectorXd state_derivative(const ScenarioOfParameter& scenario_at, double value,
                             double step) const;
 

@@ -18,6 +18,8 @@ const char* to_string(NewtonStatus status) {
       return "linear_solve_failed";
     case NewtonStatus::inadmissible_start:
       return "inadmissible_start";
+    case NewtonStatus::start_far_from_balance:
+      return "start_far_from_balance";
   }
   return "unknown";
 }

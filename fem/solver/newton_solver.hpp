@@ -21,7 +21,10 @@ enum class NewtonStatus {
   max_iterations,
   line_search_failed,
   linear_solve_failed,
-  inadmissible_start
+  inadmissible_start,  ///< the start has infinite energy or a non-finite residual
+  /// not solved: the start's residual is out of all proportion to the forces it should
+  /// balance (a support transition's share, see run_support_transition)
+  start_far_from_balance
 };
 
 const char* to_string(NewtonStatus status);

@@ -406,7 +406,7 @@ StepOutcome advance(const StepDefinition& step, const SteppingOptions& options,
   outcome.name = step.name;
   const double span = step.end_time - *s;
   double increment = std::min(step.initial_increment, std::max(span, 0.0));
-  const double epsilon = 1e-12 * std::max(1.0, std::abs(step.end_time));
+  const double epsilon = time_tolerance(step.end_time);
   if (span <= epsilon) {
     // Zero-length step (e.g. a change of active terms only): re-equilibrate at *s.
     increment = 0.0;
@@ -472,8 +472,21 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                    double time, VectorXd* y) {
   VP_CHECK(offsets.size() == model.dof_count(), "support offsets of the wrong size");
   model.set_constraint_offsets(offsets);
-  const double start_forces = ModelProblem(model, time).force_scale(*y);
+  // An unloaded start balances no forces: then the bound is on the tolerance's floor.
+  const double start_forces =
+      std::max(ModelProblem(model, time).force_scale(*y), options.absolute_tolerance);
   double share = 0.0;
+  // Whatever ends the transition (a throw from a solve or a hook included), the model's
+  // offsets are left at the last converged share: none once the move is complete.
+  struct OffsetsAtLastShare {
+    Model& model;
+    const VectorXd& offsets;
+    const double& share;
+    bool complete = false;
+    ~OffsetsAtLastShare() {
+      model.set_constraint_offsets(complete ? VectorXd() : VectorXd((1.0 - share) * offsets));
+    }
+  } restore{model, offsets, share};
   const StepOutcome outcome = advance(
       support_transition, options, "the support move's share", &share, y,
       [&](double target, VectorXd* trial, IncrementRecord* record) {
@@ -486,7 +499,7 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
         ModelProblem(model, time).evaluate(*trial, &residual, nullptr);
         const double first = residual.norm();
         if (!(first <= max_transition_force_ratio * start_forces)) {
-          record->newton.status = NewtonStatus::inadmissible_start;
+          record->newton.status = NewtonStatus::start_far_from_balance;
           record->newton.residual = first;
           record->newton.message = "the move's first iterate has |r| = " + std::to_string(first) +
                                    " N, over " + std::to_string(max_transition_force_ratio) +
@@ -498,7 +511,7 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                          &record->iterations, &record->rounds);
       },
       [&](double) { model.update_state(model.full_state(*y, time)); });
-  model.set_constraint_offsets(outcome.converged ? VectorXd() : VectorXd((1.0 - share) * offsets));
+  restore.complete = outcome.converged;
   return outcome;
 }
 

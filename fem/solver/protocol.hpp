@@ -108,8 +108,8 @@ struct SteppingOptions {
 struct IncrementRecord {
   double time = 0.0;
   double increment = 0.0;  ///< of time, or in a support transition of the move's share
-  /// In a support transition (run_support_transition): the share of the move reached at
-  /// the attempt's end, in (0, 1]; empty otherwise.
+  /// In a support transition (run_support_transition): the share of the move the attempt
+  /// aimed at, in (0, 1] (reached only if it was accepted); empty otherwise.
   std::optional<double> support_share;
   bool accepted = false;
   int iterations = 0;   ///< linear solves of the attempt (Newton or pseudo-transient steps)
@@ -140,6 +140,10 @@ struct SolverWorkspace {
   TangentAssembler damped_assembler;  ///< for the pseudo-inertia problem (other pattern)
 };
 
+/// Two pseudo-times closer than this are one (times are sums of increments): 1e-12 of the
+/// larger of 1 and |t|.
+inline double time_tolerance(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
+
 /// Called after each accepted increment with the time reached.
 using IncrementCallback = std::function<void(double time)>;
 
@@ -157,11 +161,13 @@ StepOutcome run_step(Model& model, const StepDefinition& step, const SteppingOpt
 /// each solved at `time` as an increment of run_step is, the terms' state updated after
 /// each. A share whose first iterate has a residual beyond 1e20 times the forces in
 /// balance at the start (a move that crushes the elements at the supports) is cut back
-/// without a solve (NewtonStatus::inadmissible_start; protocol.cpp says why the bound).
+/// without a solve (NewtonStatus::start_far_from_balance; protocol.cpp says why the bound;
+/// an unloaded start's forces count as the absolute tolerance).
 /// On entry *y is the start's free part and the terms' state that of the start (updated with
 /// the supports where it has them); the model's offsets are set to `offsets` here. On success
 /// they are cleared and *y is the equilibrium at `time`; on failure they stay at the last
-/// converged share (the outcome's end_time) and *y holds that state.
+/// converged share (the outcome's end_time, also when a solve or a hook throws) and *y
+/// holds that state.
 StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                    const SteppingOptions& options, SolverWorkspace* workspace,
                                    double time, VectorXd* y);

@@ -200,6 +200,30 @@ ClinicalMetricsOptions metrics_options(const Scenario& scenario, const Mesh& mes
   return options;
 }
 
+namespace {
+
+// Makes the start's state (free part *y at `time`) the accepted one the terms' filters
+// (contact pairs) begin from, under the activation of `step`, the first step run, with its
+// supports where the start has them and its terms' history restored; then brings those
+// supports to the scenario's places (run_support_transition). Returns the transition's
+// outcome: converged with no increments when nothing moved.
+StepOutcome begin_at_start(Model& model, const StepDefinition& step, const SimulationStart& start,
+                           const SteppingOptions& stepping, SolverWorkspace* workspace, double time,
+                           VectorXd* y) {
+  for (const auto& [group, active] : step.group_activation) model.set_group_active(group, active);
+  const VectorXd offsets = start_support_offsets(model, start.positions, time);
+  const bool moved = offsets.lpNorm<Eigen::Infinity>() > 0.0;
+  if (moved) model.set_constraint_offsets(offsets);
+  model.update_state(model.full_state(*y, time));
+  if (!start.history.empty()) model.restore_history(start.history);
+  if (moved) return run_support_transition(model, offsets, stepping, workspace, time, y);
+  StepOutcome nothing_moved;
+  nothing_moved.converged = true;
+  return nothing_moved;
+}
+
+}  // namespace
+
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const SimulationHooks& hooks,
                           const SimulationStart* start) {
   const auto clock_start = std::chrono::steady_clock::now();
@@ -223,7 +247,7 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
   const double total = build.steps.empty() ? 1.0 : std::max(build.steps.back().end_time, 1e-300);
   result.converged = true;
   for (const StepDefinition& step : build.steps) {
-    if (start && step.end_time < time - 1e-12 * std::max(1.0, std::abs(time))) {
+    if (start && step.end_time < time - time_tolerance(time)) {
       for (const auto& [group, active] : step.group_activation)
         model.set_group_active(group, active);
       continue;
@@ -231,24 +255,14 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
     StepOutcome transition;  // a start's supports brought to the scenario's
     transition.converged = true;
     if (!started) {
-      // The start is the accepted state the terms' filters (contact pairs) begin from,
-      // under the activation of the first step run, with its supports where it has them.
-      for (const auto& [group, active] : step.group_activation)
-        model.set_group_active(group, active);
-      const VectorXd offsets = start_support_offsets(model, start->positions, time);
-      const bool moved = offsets.lpNorm<Eigen::Infinity>() > 0.0;
-      if (moved) model.set_constraint_offsets(offsets);
-      model.update_state(model.full_state(y, time));
-      if (!start->history.empty()) model.restore_history(start->history);
+      transition = begin_at_start(model, step, *start, build.stepping, &workspace, time, &y);
       started = true;
-      if (moved)
-        transition = run_support_transition(model, offsets, build.stepping, &workspace, time, &y);
     }
     // A transition that ends at the step's end is the step's solve: a re-equilibration
     // after it would form the contact filter anew at its state and crawl to settle again
     // (SimulationStart).
-    const bool step_done = !transition.increments.empty() &&
-                           step.end_time <= time + 1e-12 * std::max(1.0, std::abs(step.end_time));
+    const bool step_done =
+        !transition.increments.empty() && step.end_time <= time + time_tolerance(step.end_time);
     StepOutcome outcome = transition;
     if (transition.converged && step_done) {
       outcome.end_time = time;

@@ -112,9 +112,17 @@ void write_valve_and_side_file(const ValveModel& valve, ValveMeshFormat format,
                                const ValveFebioOptions& options, const std::filesystem::path& file,
                                const std::filesystem::path& side) {
   std::ostringstream mesh;
-  if (format == ValveMeshFormat::febio) write_valve_feb(valve, options, mesh);
-  if (format == ValveMeshFormat::abaqus) write_abaqus(valve.mesh, mesh);
-  if (format == ValveMeshFormat::vtk) write_vtk(valve.mesh, mesh);
+  switch (format) {  // no default: -Wswitch names a format added without its writer
+    case ValveMeshFormat::febio:
+      write_valve_feb(valve, options, mesh);
+      break;
+    case ValveMeshFormat::abaqus:
+      write_abaqus(valve.mesh, mesh);
+      break;
+    case ValveMeshFormat::vtk:
+      write_vtk(valve.mesh, mesh);
+      break;
+  }
   const std::string mesh_text = mesh.str();
   const std::string side_text = valve_side_file_text(valve);
   write_texts_atomically({{file, mesh_text}, {side, side_text}});

@@ -86,8 +86,10 @@ std::optional<ValveMeshFormat> valve_mesh_format(const std::filesystem::path& fi
 /// Writes the valve's mesh as `file` in `format` (FEBio with `options`, as write_valve_feb;
 /// the others as write_valve_inp / write_valve_vtk) and its side file as `side`
 /// (write_valve_side_file), as one output (write_texts_atomically, atomic_file.hpp): both
-/// are written in full before either replaces its target, so a failure to write either
-/// leaves both as they were, never a new mesh beside an old side file.
+/// are written in full before either replaces its target, and a target that is a folder is
+/// refused first, so a failure to write either leaves both as they were. Only another
+/// process changing the folder between the two renames could leave a new mesh beside an
+/// old side file.
 void write_valve_and_side_file(const ValveModel& valve, ValveMeshFormat format,
                                const ValveFebioOptions& options, const std::filesystem::path& file,
                                const std::filesystem::path& side);

@@ -15,6 +15,7 @@
 
 #include "fem/io/restart_reader.hpp"
 #include "fem/io/sha256.hpp"
+#include "tests/support/text_files.hpp"
 
 namespace valveplan::app {
 namespace {
@@ -24,13 +25,6 @@ struct ProgramRun {
   std::string out;
   std::string err;
 };
-
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream input(file);
-  std::stringstream text;
-  text << input.rdbuf();
-  return text.str();
-}
 
 // A 2 x 2 quad plate in the z = 0 plane, 9 nodes; "edge" is its boundary, "centre" node 5.
 const char* const plate_nodes = R"(*NODE
@@ -80,8 +74,8 @@ class ProgramTest : public ::testing::Test {
     const int status = std::system(command.c_str());
     ProgramRun result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_file(out);
-    result.err = read_file(err);
+    result.out = test::read_text_file(out);
+    result.err = test::read_text_file(err);
     std::filesystem::remove(out);
     std::filesystem::remove(err);
     return result;
@@ -162,7 +156,7 @@ TEST_F(ProgramTest, BadInputLeavesAnExistingOutputFolderUnchanged) {
   std::ofstream(output_ / "summary.json") << "{\"status\": \"converged\"}\n";
   const ProgramRun result = simulate(scenario("thickness = 0\n"));
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_EQ(read_file(output_ / "summary.json"), "{\"status\": \"converged\"}\n");
+  EXPECT_EQ(test::read_text_file(output_ / "summary.json"), "{\"status\": \"converged\"}\n");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(output_), {}), 1);
 }
 
@@ -172,7 +166,7 @@ TEST_F(ProgramTest, OutputPathThatIsAFileIsBadInput) {
   const ProgramRun result = simulate(scenario(""));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("exists and is not a folder"), std::string::npos) << result.err;
-  EXPECT_EQ(read_file(output_), "not a folder\n");
+  EXPECT_EQ(test::read_text_file(output_), "not a folder\n");
 }
 
 TEST_F(ProgramTest, BadCommandLineIsExitCodeTwo) {
@@ -275,7 +269,7 @@ TEST_F(ProgramTest, ExportWritesTheValveAndItsSideFile) {
         run("export " + again.string() + " --out " + (folder_ / "again.vtk").string());
     EXPECT_EQ(reexport.exit_code, 0) << extension << ": " << reexport.err;
   }
-  const std::string feb = read_file(folder_ / "valve.feb");
+  const std::string feb = test::read_text_file(folder_ / "valve.feb");
   EXPECT_NE(feb.find("name=\"marginal_P2\" type=\"nonlinear spring\""), std::string::npos);
   EXPECT_NE(feb.find("type=\"contact potential\""), std::string::npos);
 
@@ -287,9 +281,9 @@ TEST_F(ProgramTest, ExportWritesTheValveAndItsSideFile) {
   const ProgramRun anchored =
       run("export " + compliant.string() + " --out " + (folder_ / "compliant.feb").string());
   EXPECT_EQ(anchored.exit_code, 0) << anchored.err;
-  EXPECT_NE(
-      read_file(folder_ / "compliant.feb").find("name=\"anchor_annulus\" type=\"linear spring\""),
-      std::string::npos);
+  EXPECT_NE(test::read_text_file(folder_ / "compliant.feb")
+                .find("name=\"anchor_annulus\" type=\"linear spring\""),
+            std::string::npos);
   write("plate.inp", std::string(plate_nodes) + plate_elements);
   expect_bad_input(
       run("export " + this->scenario("").string() + " --out " + (output_ / "v.feb").string()),
@@ -310,16 +304,16 @@ TEST_F(ProgramTest, UnloadedPlateConvergesAndWritesResults) {
   EXPECT_EQ(summary["steps"].size(), 1u);
   EXPECT_NEAR(summary["max_displacement_mm"]["centre"].get<double>(), 0.0, 1e-9);
   EXPECT_TRUE(std::filesystem::exists(output_ / "result.h5"));
-  EXPECT_NE(read_file(output_ / "result.xdmf").find("result.h5:/steps/0/positions"),
+  EXPECT_NE(test::read_text_file(output_ / "result.xdmf").find("result.h5:/steps/0/positions"),
             std::string::npos);
   // Provenance: the files read, each with its SHA-256.
   const nlohmann::json& inputs = summary["inputs"];
   ASSERT_EQ(inputs.size(), 2u) << inputs.dump();
   EXPECT_EQ(inputs[0]["role"], "scenario");
-  EXPECT_EQ(inputs[0]["sha256"], fem::sha256_hex(read_file(folder_ / "scenario.toml")));
+  EXPECT_EQ(inputs[0]["sha256"], fem::sha256_hex(test::read_text_file(folder_ / "scenario.toml")));
   EXPECT_EQ(inputs[1]["role"], "mesh");
   EXPECT_EQ(inputs[1]["path"], (folder_ / "plate.inp").string());
-  EXPECT_EQ(inputs[1]["sha256"], fem::sha256_hex(read_file(folder_ / "plate.inp")));
+  EXPECT_EQ(inputs[1]["sha256"], fem::sha256_hex(test::read_text_file(folder_ / "plate.inp")));
 }
 
 TEST_F(ProgramTest, UnconvergedRunWritesFailedResultsAndExitsOne) {

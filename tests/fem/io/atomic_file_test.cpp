@@ -2,22 +2,14 @@
 // when one of them cannot be written, none does and no temporary is left behind.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "fem/io/atomic_file.hpp"
 #include "tests/fem/valve/valve_comparison.hpp"
+#include "tests/support/text_files.hpp"
 
 namespace valveplan::fem {
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 int entries(const std::filesystem::path& folder) {
   int count = 0;
@@ -30,18 +22,28 @@ TEST(AtomicFiles, FilesWrittenAsOneOutputReplaceTheirTargetsTogetherOrNotAtAll) 
   const std::filesystem::path mesh = folder.path() / "valve.vtk";
   const std::filesystem::path side = folder.path() / "valve.vtk.toml";
   write_texts_atomically({{mesh, "mesh 1"}, {side, "side 1"}});
-  EXPECT_EQ(read_text(mesh), "mesh 1");
-  EXPECT_EQ(read_text(side), "side 1");
+  EXPECT_EQ(test::read_text_file(mesh), "mesh 1");
+  EXPECT_EQ(test::read_text_file(side), "side 1");
 
   // The second file's folder is missing: the first target keeps its old text.
   const std::filesystem::path nowhere = folder.path() / "missing" / "valve.vtk.toml";
   EXPECT_THROW(write_texts_atomically({{mesh, "mesh 2"}, {nowhere, "side 2"}}), OutputError);
-  EXPECT_EQ(read_text(mesh), "mesh 1");
+  EXPECT_EQ(test::read_text_file(mesh), "mesh 1");
   EXPECT_EQ(entries(folder.path()), 2);  // no temporary left
 
+  // The second target is a folder: its rename would fail after the first had replaced
+  // its target, so nothing is written at all.
+  const std::filesystem::path folder_target = folder.path() / "taken.vtk.toml";
+  std::filesystem::create_directory(folder_target);
+  EXPECT_THROW(write_texts_atomically({{mesh, "mesh 2"}, {folder_target, "side 2"}}), OutputError);
+  EXPECT_EQ(test::read_text_file(mesh), "mesh 1");
+  EXPECT_TRUE(std::filesystem::is_empty(folder_target));
+  EXPECT_EQ(entries(folder.path()), 3);  // mesh, side and the folder: no temporary left
+  std::filesystem::remove(folder_target);
+
   write_texts_atomically({{mesh, "mesh 3"}, {side, "side 3"}});
-  EXPECT_EQ(read_text(mesh), "mesh 3");
-  EXPECT_EQ(read_text(side), "side 3");
+  EXPECT_EQ(test::read_text_file(mesh), "mesh 3");
+  EXPECT_EQ(test::read_text_file(side), "side 3");
   EXPECT_EQ(entries(folder.path()), 2);
 }
 

@@ -18,6 +18,7 @@
 
 #include "fem/io/atomic_file.hpp"
 #include "fem/io/summary_writer.hpp"
+#include "tests/support/text_files.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -347,10 +348,7 @@ std::string item_first_dimension(const std::string& dimensions) {
 
 /// Checks the XDMF of `folder` against its h5 file; returns the number of DataItems.
 int check_xdmf_against_h5(const std::filesystem::path& folder, int expected_states) {
-  std::ifstream input(folder / "result.xdmf");
-  std::stringstream text;
-  text << input.rdbuf();
-  const XmlElement root = XmlParser(text.str()).document();
+  const XmlElement root = XmlParser(test::read_text_file(folder / "result.xdmf")).document();
   EXPECT_EQ(root.name, "Xdmf");
   EXPECT_EQ(root.attributes.at("Version"), "3.0");
   const XmlElement& domain = *root.all("Domain").at(0);

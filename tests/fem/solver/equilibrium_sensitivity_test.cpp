@@ -139,6 +139,63 @@ TEST(EquilibriumSensitivity, ChordStiffnessAndAnchorMatchResolves) {
   EXPECT_GT(large.lpNorm<Eigen::Infinity>(), 0.0);
 }
 
+// The inflation disc on a compliant rim (each rim node on springs to its reference place,
+// as a compliant annulus): the rim moves, so the follower pressure's tangent is clearly
+// not symmetric there, and the adjoint needs K^T.
+Scenario compliant_disc_scenario(double kpa) {
+  Scenario scenario = test::inflation_scenario();
+  scenario.boundaries.clear();
+  scenario.anchors.push_back({"rim", 0.3});
+  scenario.pressure->value_kpa = kpa;
+  return scenario;
+}
+
+TEST(EquilibriumSensitivity, TheAdjointOfANonSymmetricTangentUsesItsTranspose) {
+  const Mesh mesh = disc_mesh(10.0, 4, ElementShape::quad);
+  const ScenarioOfParameter pressure = [](double kpa) { return compliant_disc_scenario(kpa); };
+  expect_derivative_matches_resolves(pressure, 13.332, 0.01, mesh, 1e-5);
+
+  const SimulationResult base = simulate(pressure(13.332), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity sensitivity(pressure(13.332), mesh, base);
+  const SparseMatrix& k = sensitivity.tangent();
+  const SparseMatrix asymmetry = k - SparseMatrix(k.transpose());
+  const double k_norm = k.norm();
+  ASSERT_GT(asymmetry.norm(), 1e-3 * k_norm) << "the tangent is symmetric: no test of K^T";
+
+  // A rim node's radial place: the adjoint against the forward solve.
+  const int rim = mesh.node_sets.at("rim").front();
+  expect_adjoint_matches_forward(sensitivity, 3 * rim, {{&pressure, 13.332}});
+
+  // The same with K for K^T is measurably off, so the check above could fail.
+  const std::vector<int>& free = sensitivity.free_dofs();
+  const int index = static_cast<int>(std::find(free.begin(), free.end(), 3 * rim) - free.begin());
+  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
+  gradient[index] = 1.0;
+  VectorXd untransposed;
+  ASSERT_TRUE(sensitivity.linear_solver()
+                  .solve_with_held_factor(k, gradient, &untransposed, 1e-12, 400)
+                  .ok);
+  const VectorXd dr = sensitivity.residual_derivative(pressure, 13.332, 0.01);
+  const double forward = sensitivity.state_derivative(pressure, 13.332, 0.01)[3 * rim];
+  EXPECT_GT(std::abs(-untransposed.dot(dr) - forward), 1e-4 * std::abs(forward));
+}
+
+TEST(EquilibriumSensitivity, RefusesAStateThatDoesNotBalanceTheScenario) {
+  const Mesh mesh = tethered_disc();
+  const SimulationResult base = simulate(tethered_scenario(1.0, 0.5), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  // The state of a 0.5 mm drop is no equilibrium with the anchor 1 mm down.
+  EXPECT_EQ(test::config_error_key(
+                [&] { EquilibriumSensitivity(tethered_scenario(1.0, 1.0), mesh, base); }),
+            "result");
+  // Nor is it of another mesh.
+  const Mesh other = disc_mesh(10.0, 4, ElementShape::quad);
+  EXPECT_EQ(test::config_error_key(
+                [&] { EquilibriumSensitivity(test::inflation_scenario(), other, base); }),
+            "result");
+}
+
 TEST(EquilibriumSensitivity, RefusesARunThatDidNotConverge) {
   const Mesh mesh = tethered_disc();
   SimulationResult failed;

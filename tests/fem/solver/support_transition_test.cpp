@@ -58,7 +58,7 @@ TEST(SupportTransition, AMoveTooLargeForOneJumpIsCutBackToTheTranslatedEquilibri
   // Its first iterate crushes the rim's elements (|r| ~1e136 N against ~1 N in balance):
   // cut back untried, where a solve spent 209 Newton iterations failing.
   EXPECT_EQ(warm.attempts.front().iterations, 0);
-  EXPECT_EQ(warm.attempts.front().newton.status, NewtonStatus::inadmissible_start);
+  EXPECT_EQ(warm.attempts.front().newton.status, NewtonStatus::start_far_from_balance);
   EXPECT_GT(warm.attempts.front().newton.residual, 1e20);
   EXPECT_GT(warm.result.steps.front().failed_increments, 0);
   // Shares rise to the whole move, which ends the step (a start at its end).
@@ -105,6 +105,7 @@ TEST(SupportTransition, ASmallMoveIsTakenWholeAndAStartInPlaceMovesNothing) {
 
   const WarmRun in_place = start_with_rim_moved(mesh, inflated, {0.0, 0.0, 0.0});
   ASSERT_TRUE(in_place.result.converged) << in_place.result.message;
+  ASSERT_FALSE(in_place.attempts.empty());  // the step's own solve at its end
   for (const IncrementRecord& record : in_place.attempts)
     EXPECT_FALSE(record.support_share.has_value());
   EXPECT_EQ(in_place.result.positions.back(), inflated);

@@ -1,3 +1,4 @@
+
 // Round trips of valves through the files ValvePlan writes: builtin:normal and
 // builtin:prolapse written as .feb, .inp and .vtk (with and without the side file) and
 // read back by read_valve must give the same mesh (nodes to 1e-9 relative, shells,
@@ -21,6 +22,7 @@
 #include "fem/valve/valve_scenario.hpp"
 #include "tests/fem/valve/valve_comparison.hpp"
 #include "tests/support/config_errors.hpp"
+#include "tests/support/text_files.hpp"
 #include "tests/support/tricuspid_test_mesh.hpp"
 
 namespace valveplan::fem {
@@ -34,13 +36,6 @@ const ValveModel& normal_valve() {
 const ValveModel& prolapse_valve() {
   static const ValveModel valve = builtin_valve("builtin:prolapse", {});
   return valve;
-}
-
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 void write(const ValveModel& valve, const std::filesystem::path& file) {
@@ -85,12 +80,12 @@ TEST_P(ValveRoundTrip, TheMeshAndItsSideFileAreWrittenAsAPair) {
   test::expect_same_valve(read_valve(mesh, side), prolapse_valve(), 1e-9);
 
   // The dilated valve has other node positions, so a replaced mesh would differ.
-  const std::string written = read_file(mesh);
+  const std::string written = test::read_text_file(mesh);
   const std::filesystem::path nowhere = folder_.path() / "missing" / "pair.toml";
   EXPECT_THROW(write_valve_and_side_file(builtin_valve("builtin:dilated", {}), *format,
                                          ValveFebioOptions{}, mesh, nowhere),
                OutputError);
-  EXPECT_TRUE(read_file(mesh) == written) << "the earlier mesh was replaced";
+  EXPECT_TRUE(test::read_text_file(mesh) == written) << "the earlier mesh was replaced";
   test::expect_same_valve(read_valve(mesh, side), prolapse_valve(), 1e-9);
 }
 
