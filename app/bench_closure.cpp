@@ -218,15 +218,6 @@ void print_spread(const char* name, std::vector<double> values, const char* form
   std::printf(" (min / median / max)\n");
 }
 
-/// The result file a state argument names: FILE, or FILE/result.h5 when it is a folder (as
-/// `valveplan simulate --start` takes it).
-std::filesystem::path result_file_of(const std::string& argument) {
-  std::error_code ignored;
-  return std::filesystem::is_directory(argument, ignored)
-             ? std::filesystem::path(argument) / result_file_name
-             : std::filesystem::path(argument);
-}
-
 // The contact map of each commissural leaflet and two columns either side, one character
 // per shell (rows from the annulus down to the free edge; ' ' none, '.' < 1/3, 'o' < 2/3,
 // '#' more of its area in contact), to see how much of each commissure's fold is in contact.
@@ -485,7 +476,7 @@ int run_benchmark(int argc, char** argv) {
     const VectorXd x =
         load_state == "reference"
             ? valve.mesh.reference_positions()
-            : read_restart(result_file_of(load_state), valve.mesh.node_count()).positions;
+            : read_restart(restart_file_of(load_state), valve.mesh.node_count()).positions;
     print_coaptation_gap(valve,
                          coaptation_gap(valve.mesh, x, metrics_options(scenario, valve.mesh)));
     if (roa_variants) print_roa_variants(valve, scenario, x);
@@ -494,7 +485,7 @@ int run_benchmark(int argc, char** argv) {
   std::optional<SimulationStart> carried;
   if (!coarse_sizes.empty()) carried = close_coarse_levels(written, coarse_sizes, valve, scenario);
   if (!start_state.empty()) {
-    carried = read_restart(result_file_of(start_state), valve.mesh.node_count());
+    carried = read_restart(restart_file_of(start_state), valve.mesh.node_count());
     carried->time = scenario.steps.back().end_time;  // at full load, whatever it was saved at
     if (!start_history) carried->history.clear();
   }

@@ -92,10 +92,7 @@ int run(const SimulateOptions& options, Log& log, std::filesystem::path* created
   std::optional<fem::SimulationStart> start;
   std::vector<fem::InputFile> extra_inputs;
   if (!options.start.empty()) {
-    std::error_code ignored;
-    const std::filesystem::path file = std::filesystem::is_directory(options.start, ignored)
-                                           ? options.start / fem::result_file_name
-                                           : options.start;
+    const std::filesystem::path file = fem::restart_file_of(options.start);
     start = fem::read_restart(file, mesh.node_count());
     extra_inputs.push_back(fem::hashed_input_file("start", file));
     log.detail("warm start from " + file.string() + " at t = " + std::to_string(start->time),

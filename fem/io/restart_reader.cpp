@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <vector>
 
 #include "fem/core/check.hpp"
 #include "fem/io/hdf5_handle.hpp"
 #include "fem/io/result_layout.hpp"
+#include "fem/io/result_writer.hpp"
 
 namespace valveplan::fem {
 namespace {
@@ -129,6 +131,11 @@ SimulationStart read_restart(const std::filesystem::path& file, int node_count) 
     start.history[k].term = h5.text_attribute(group, "term").value_or("");  // older files: none
   }
   return start;
+}
+
+std::filesystem::path restart_file_of(const std::filesystem::path& path) {
+  std::error_code ignored;
+  return std::filesystem::is_directory(path, ignored) ? path / result_file_name : path;
 }
 
 }  // namespace valveplan::fem

@@ -22,4 +22,9 @@ namespace valveplan::fem {
 /// another size than `node_count` nodes (naming both counts).
 SimulationStart read_restart(const std::filesystem::path& file, int node_count);
 
+/// The result file a start argument names (`valveplan simulate --start`, the closure
+/// bench's --start-state and --load-state): `path` itself, or the result.h5 in it when it
+/// is a folder (a run's output folder).
+std::filesystem::path restart_file_of(const std::filesystem::path& path);
+
 }  // namespace valveplan::fem

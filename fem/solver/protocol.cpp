@@ -477,13 +477,15 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
       std::max(ModelProblem(model, time).force_scale(*y), options.absolute_tolerance);
   double share = 0.0;
   // Whatever ends the transition (a throw from a solve or a hook included), the model's
-  // offsets are left at the last converged share: none once the move is complete.
+  // offsets are left at the last converged share: none once the move is complete (the
+  // share at its end, as advance() ends a converged step).
   struct OffsetsAtLastShare {
     Model& model;
     const VectorXd& offsets;
     const double& share;
-    bool complete = false;
     ~OffsetsAtLastShare() {
+      const bool complete =
+          share >= support_transition.end_time - time_tolerance(support_transition.end_time);
       model.set_constraint_offsets(complete ? VectorXd() : VectorXd((1.0 - share) * offsets));
     }
   } restore{model, offsets, share};
@@ -511,7 +513,6 @@ StepOutcome run_support_transition(Model& model, const VectorXd& offsets,
                                          &record->iterations, &record->rounds);
       },
       [&](double) { model.update_state(model.full_state(*y, time)); });
-  restore.complete = outcome.converged;
   return outcome;
 }
 
