@@ -54,7 +54,7 @@ void run(int divisions, ElementShape shape, double damping, double increment, bo
   Timings timings;
   build.stepping.timings = &timings;
   SolverWorkspace workspace;
-  workspace.linear_solver.set_timings(&timings);
+  workspace.linear_solver().set_timings(&timings);
   double time = 0.0;
   VectorXd y = build.model->free_part(build.model->reference());
   int iterations = 0, increments = 0;

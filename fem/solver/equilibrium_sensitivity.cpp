@@ -66,7 +66,8 @@ EquilibriumSensitivity::Evaluation EquilibriumSensitivity::evaluate_at(
 }
 
 EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
-                                               const SimulationResult& result)
+                                               const SimulationResult& result,
+                                               const LinearSolver* run_solver)
     : mesh_(mesh) {
   if (!result.converged || result.positions.empty() || result.steps.empty())
     throw ConfigError("result", "sensitivities need a converged run (" + result.message + ")");
@@ -93,10 +94,30 @@ EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const M
                           std::to_string(residual.norm()) + " N against forces of " +
                           std::to_string(forces) + " N): the result of another scenario?");
   symmetric_ = problem.is_symmetric();
+  // A factor the held solve can use: a Cholesky factor of the free DOFs' size.
+  if (run_solver && run_solver->has_held_factor(tangent_.rows()))
+    run_solver_ = run_solver;
+  else
+    factorize();
+}
+
+void EquilibriumSensitivity::factorize() const {
+  if (factorized_) return;
   factorization_ = linear_solver_.factorize(tangent_, symmetric_);
   if (!factorization_.ok)
     throw std::runtime_error("the tangent at the equilibrium cannot be factorized: " +
                              factorization_.message);
+  factorized_ = true;
+}
+
+const LinearSolver& EquilibriumSensitivity::linear_solver() const {
+  factorize();
+  return linear_solver_;
+}
+
+const LinearSolveReport& EquilibriumSensitivity::factorization() const {
+  factorize();
+  return factorization_;
 }
 
 EquilibriumSensitivity::~EquilibriumSensitivity() = default;
@@ -138,6 +159,17 @@ VectorXd EquilibriumSensitivity::solve_with(const SparseMatrix& matrix, const Ve
                                             bool transposed) const {
   VectorXd solution = VectorXd::Zero(rhs.size());
   if (rhs.squaredNorm() == 0.0) return solution;
+  if (!factorized_) {
+    // The run's last factor: of the symmetric part of a nearby (damped, maybe shifted)
+    // tangent, which preconditions the tangent and its transpose alike, and on the
+    // prolapse's closed state as well as the tangent's own (73 GMRES iterations each, at
+    // the same shift).
+    const LinearSolveReport report = run_solver_->solve_with_held_factor(
+        matrix, rhs, &solution, solve_tolerance, run_solver_iterations);
+    if (report.ok) return solution;
+    factorize();
+    solution.setZero();
+  }
   if (factorization_.used_lu) {
     // No Cholesky factor to precondition with (the tangent was too indefinite to shift):
     // the LU factorization solves K exactly, and K^T by its own LU.

@@ -26,10 +26,11 @@ namespace valveplan::fem {
 /// The scenario at parameter value p (the mesh stays the same).
 using ScenarioOfParameter = std::function<Scenario(double p)>;
 
-/// The tangent of one converged state, factorized once, and the state's derivatives.
-/// Holds the state, its tangent and the tangent's factorization, not a model: each
-/// residual difference builds the scenario's model at p - h and at p + h anew (two model
-/// builds per parameter, the contact term's set-up included). Not shared between threads.
+/// The tangent of one converged state, factorized at most once, and the state's
+/// derivatives. Holds the state, its tangent and the tangent's factorization, not a model:
+/// each residual difference builds the scenario's model at p - h and at p + h anew (two
+/// model builds per parameter, the contact term's set-up included). Not shared between
+/// threads.
 class EquilibriumSensitivity {
  public:
   /// The last state of `result` (a converged run of `scenario` on `mesh`) at its last
@@ -38,8 +39,16 @@ class EquilibriumSensitivity {
   /// state does not balance the scenario's forces (to 1e-6 of them), and
   /// std::runtime_error when the tangent cannot be factorized. `mesh` must outlive the
   /// object.
-  EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh,
-                         const SimulationResult& result);
+  ///
+  /// `run_solver`: the linear solver the run factorized with (simulate's `linear_solver`),
+  /// whose last factorization, of the tangent at the run's last Newton step, preconditions
+  /// the solves with this state's tangent instead of a factorization of its own. The
+  /// tangent is factorized after all when a solve with the run's factor does not converge
+  /// within run_solver_iterations. It must outlive the object and not be used elsewhere
+  /// meanwhile; null: factorize here.
+  EquilibriumSensitivity(const Scenario& scenario, const Mesh& mesh, const SimulationResult& result,
+                         const LinearSolver* run_solver = nullptr);
+  static constexpr int run_solver_iterations = 150;
   ~EquilibriumSensitivity();
   EquilibriumSensitivity(const EquilibriumSensitivity&) = delete;
   EquilibriumSensitivity& operator=(const EquilibriumSensitivity&) = delete;
@@ -65,9 +74,12 @@ class EquilibriumSensitivity {
   VectorXd adjoint(const VectorXd& free_gradient) const;
 
   /// The factorization of the tangent: for further solves with it (a parameter's
-  /// derivative of another quantity by an adjoint solve).
-  const LinearSolver& linear_solver() const { return linear_solver_; }
-  const LinearSolveReport& factorization() const { return factorization_; }
+  /// derivative of another quantity by an adjoint solve). Factorizes it first when the
+  /// run's solver was used so far. Throws std::runtime_error when it cannot be factorized.
+  const LinearSolver& linear_solver() const;
+  const LinearSolveReport& factorization() const;
+  /// Whether the tangent was factorized here (false while the run's factorization served).
+  bool factorized() const { return factorized_; }
   const SparseMatrix& tangent() const { return tangent_; }
   /// The state's free DOFs and full DOF vector; the full index of each free DOF.
   const VectorXd& free_state() const { return free_state_; }
@@ -88,10 +100,16 @@ class EquilibriumSensitivity {
   std::vector<int> free_dofs_;
   SparseMatrix tangent_;
   bool symmetric_ = true;
-  /// Solves `matrix` z = rhs (the tangent or its transpose) with the held factor.
+  /// Solves `matrix` z = rhs (the tangent or its transpose): with the run's factor while it
+  /// serves, else with the tangent's own factorization.
   VectorXd solve_with(const SparseMatrix& matrix, const VectorXd& rhs, bool transposed) const;
-  LinearSolver linear_solver_;
-  LinearSolveReport factorization_;
+  /// Factorizes the tangent into linear_solver_ unless done.
+  void factorize() const;
+  const LinearSolver* run_solver_ = nullptr;
+  // Factorized on first need (solves are const; the object is not shared between threads).
+  mutable LinearSolver linear_solver_;
+  mutable LinearSolveReport factorization_;
+  mutable bool factorized_ = false;
 };
 
 }  // namespace valveplan::fem

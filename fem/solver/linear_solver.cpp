@@ -424,6 +424,10 @@ LinearSolver::~LinearSolver() = default;
 
 bool LinearSolver::has_factorization() const { return impl_->factored; }
 
+bool LinearSolver::has_held_factor(Eigen::Index rows) const {
+  return impl_->factored && !impl_->using_lu && impl_->cholesky.rows() == rows;
+}
+
 void LinearSolver::set_timings(Timings* timings) { impl_->timings = timings; }
 
 namespace {

@@ -68,6 +68,9 @@ class LinearSolver {
   /// Back-substitution with the Cholesky factor of the last symmetric (part of the) matrix.
   VectorXd solve_symmetric_part(const VectorXd& rhs) const;
   bool has_factorization() const;
+  /// Whether solve_with_held_factor can run on matrices of `rows` rows: a Cholesky factor
+  /// (not LU) of that size is held.
+  bool has_held_factor(Eigen::Index rows) const;
   /// Accumulates factorization and solve times into *timings (null: stop accounting).
   void set_timings(Timings* timings);
 

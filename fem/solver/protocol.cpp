@@ -133,7 +133,7 @@ DampedCurvature damped_curvature(const SparseMatrix& tangent, const VectorXd& d,
 NewtonReport solve_pseudo_transient(Model& model, double t, const SteppingOptions& options,
                                     SolverWorkspace* workspace, VectorXd* y, int* iterations,
                                     int* rounds) {
-  LinearSolver* linear_solver = &workspace->linear_solver;
+  LinearSolver* linear_solver = &workspace->linear_solver();
   VectorXd trial = *y;
   model.restart_increment();
   InertiaTerm inertia(options.dof_masses, options.inertia_time_step, model.full_state(trial, t));
@@ -366,7 +366,7 @@ NewtonReport solve_increment(Model& model, double t, const SteppingOptions& opti
                              int* rounds) {
   if (options.dof_masses.size() == model.dof_count())
     return solve_pseudo_transient(model, t, options, workspace, y, iterations, rounds);
-  LinearSolver* linear_solver = &workspace->linear_solver;
+  LinearSolver* linear_solver = &workspace->linear_solver();
   const ModelProblem static_problem(model, t, {}, &workspace->assembler, options.timings);
   VectorXd trial = *y;
   model.restart_increment();

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -134,12 +135,28 @@ struct StepOutcome {
 /// The reusable state of the solves of one run: the linear solver (which keeps its last
 /// factorization, for sensitivities: after pseudo-transient steps with
 /// held_factor_iterations > 0 it may be an earlier step's, a preconditioner for
-/// LinearSolver::solve_with_held_factor on the final tangent) and the tangent assembler.
-/// One per concurrent run.
-struct SolverWorkspace {
-  LinearSolver linear_solver;
+/// LinearSolver::solve_with_held_factor on the final tangent) and the tangent assemblers.
+/// One per concurrent run. The assemblers' plans refer to one model's terms by address, so
+/// a workspace serves one model; the linear solver may be the caller's, handed in to be
+/// read after the run (its last factorization) or carried to a run of another model of the
+/// same mesh (its ordering and shift rung).
+class SolverWorkspace {
+ public:
+  /// Factorizes with `linear_solver` (the caller's, which must outlive the workspace), or
+  /// with one of its own when null.
+  explicit SolverWorkspace(LinearSolver* linear_solver = nullptr)
+      : own_(linear_solver ? nullptr : std::make_unique<LinearSolver>()),
+        linear_solver_(linear_solver ? linear_solver : own_.get()) {}
+  SolverWorkspace(const SolverWorkspace&) = delete;
+  SolverWorkspace& operator=(const SolverWorkspace&) = delete;
+
+  LinearSolver& linear_solver() { return *linear_solver_; }
   TangentAssembler assembler;         ///< for the static problem
   TangentAssembler damped_assembler;  ///< for the pseudo-inertia problem (other pattern)
+
+ private:
+  std::unique_ptr<LinearSolver> own_;
+  LinearSolver* linear_solver_;
 };
 
 /// Two pseudo-times closer than this are one (times are sums of increments): 1e-12 of the

@@ -225,7 +225,7 @@ StepOutcome begin_at_start(Model& model, const StepDefinition& step, const Simul
 }  // namespace
 
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const SimulationHooks& hooks,
-                          const SimulationStart* start) {
+                          const SimulationStart* start, LinearSolver* linear_solver) {
   const auto clock_start = std::chrono::steady_clock::now();
   SimulationResult result;
   ModelBuild build = build_model(scenario, mesh);
@@ -235,8 +235,13 @@ SimulationResult simulate(const Scenario& scenario, const Mesh& mesh, const Simu
   build.stepping.on_step = hooks.on_step;
   // A start state need not be in balance: its forces must not set the tolerance alone.
   build.stepping.confirm_at_solution = start != nullptr;
-  SolverWorkspace workspace;
-  workspace.linear_solver.set_timings(hooks.timings);
+  SolverWorkspace workspace(linear_solver);
+  // A caller's solver outlives the run; the hooks' timings may not.
+  struct StopAccounting {
+    LinearSolver& solver;
+    ~StopAccounting() { solver.set_timings(nullptr); }
+  } stop_accounting{workspace.linear_solver()};
+  workspace.linear_solver().set_timings(hooks.timings);
   const std::optional<ClinicalMetricsOptions> metrics =
       scenario.metrics.enabled ? std::optional(metrics_options(scenario, mesh)) : std::nullopt;
   VP_CHECK(!start || start->positions.size() == model.dof_count(),

@@ -10,6 +10,7 @@
 #include "fem/core/mesh.hpp"
 #include "fem/io/scenario.hpp"
 #include "fem/metrics/clinical_metrics.hpp"
+#include "fem/solver/linear_solver.hpp"
 #include "fem/solver/protocol.hpp"
 #include "fem/solver/timings.hpp"
 
@@ -103,8 +104,17 @@ struct SimulationStart {
 
 /// Runs the scenario, from the reference at time 0 or from `start`. Never throws on
 /// numerical failure: reports it in the result.
+///
+/// `linear_solver` (null: the run's own) is the solver the run factorizes with, handed in
+/// by a caller that wants what it holds afterwards: the run's last factorization, which
+/// EquilibriumSensitivity then uses instead of factorizing the final tangent again. Carried
+/// on to another run on the same mesh it also gives that run its fill-reducing ordering and
+/// its place on the shift ladder; the run's solves are then preconditioned differently
+/// from a run with a solver of its own, so its path (and, through the contact filter, its
+/// state) may differ within the spread of "How much the closed state depends on the path"
+/// (README). Not shared between concurrent runs.
 SimulationResult simulate(const Scenario& scenario, const Mesh& mesh,
-                          const SimulationHooks& hooks = {},
-                          const SimulationStart* start = nullptr);
+                          const SimulationHooks& hooks = {}, const SimulationStart* start = nullptr,
+                          LinearSolver* linear_solver = nullptr);
 
 }  // namespace valveplan::fem

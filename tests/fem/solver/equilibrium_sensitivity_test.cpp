@@ -5,7 +5,8 @@
 // holds an inflated disc down, and for the prescribed displacement of that chord's anchor
 // (a parameter that moves a constrained DOF); the adjoint of the centre's height gives the
 // same derivatives as the forward solves. The residual's derivative of a parameter the
-// energy is linear in does not depend on the difference step.
+// energy is linear in does not depend on the difference step. The run's last factorization,
+// handed over, serves the solves as a factorization of the state's tangent would.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -203,6 +204,63 @@ TEST(EquilibriumSensitivity, RefusesARunThatDidNotConverge) {
   EXPECT_EQ(test::config_error_key(
                 [&] { EquilibriumSensitivity(tethered_scenario(1.0, 0.5), mesh, failed); }),
             "result");
+}
+
+// The run's own last factorization (simulate's linear_solver handed to the sensitivity)
+// serves its solves without a factorization here, and gives the derivatives and adjoints a
+// factorization of the state's tangent gives.
+void expect_run_factorization_serves(const ScenarioOfParameter& scenario_at, double value, double h,
+                                     const Mesh& mesh, int dof) {
+  LinearSolver run_solver;
+  const SimulationResult base = simulate(scenario_at(value), mesh, {}, nullptr, &run_solver);
+  ASSERT_TRUE(base.converged) << base.message;
+  ASSERT_TRUE(run_solver.has_factorization());
+  const EquilibriumSensitivity handed(scenario_at(value), mesh, base, &run_solver);
+  const EquilibriumSensitivity own(scenario_at(value), mesh, base);
+  const VectorXd by_run = handed.state_derivative(scenario_at, value, h);
+  EXPECT_FALSE(handed.factorized()) << "the run's factorization did not serve";
+  EXPECT_TRUE(own.factorized());
+  const VectorXd by_own = own.state_derivative(scenario_at, value, h);
+  const double scale = by_own.lpNorm<Eigen::Infinity>();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((by_run - by_own).lpNorm<Eigen::Infinity>(), 1e-8 * scale);
+  const std::vector<int>& free = own.free_dofs();
+  const auto found = std::find(free.begin(), free.end(), dof);
+  ASSERT_NE(found, free.end());
+  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
+  gradient[static_cast<int>(found - free.begin())] = 1.0;
+  const VectorXd lambda_own = own.adjoint(gradient);
+  EXPECT_LT((handed.adjoint(gradient) - lambda_own).lpNorm<Eigen::Infinity>(),
+            1e-8 * lambda_own.lpNorm<Eigen::Infinity>());
+  // Asked for the tangent's factorization, it factorizes after all.
+  EXPECT_TRUE(handed.linear_solver().has_factorization());
+  EXPECT_TRUE(handed.factorized());
+}
+
+TEST(EquilibriumSensitivity, TheRunsLastFactorizationServesItsSolves) {
+  // A non-symmetric tangent (follower pressure on a moving rim) and a symmetric one with a
+  // prescribed displacement.
+  const Mesh disc = disc_mesh(10.0, 4, ElementShape::quad);
+  const ScenarioOfParameter pressure = [](double kpa) { return compliant_disc_scenario(kpa); };
+  expect_run_factorization_serves(pressure, 13.332, 0.01, disc,
+                                  3 * disc.node_sets.at("rim").front());
+  const Mesh tethered = tethered_disc();
+  const ScenarioOfParameter drop = [](double d) { return tethered_scenario(1.0, d); };
+  expect_run_factorization_serves(drop, 0.5, 0.01, tethered,
+                                  3 * tethered.node_sets.at("center").front() + 2);
+}
+
+TEST(EquilibriumSensitivity, AFactorOfAnotherSizeIsNotUsed) {
+  const Mesh mesh = tethered_disc();
+  const SimulationResult base = simulate(tethered_scenario(1.0, 0.5), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  LinearSolver other;
+  const SimulationResult coarse = simulate(
+      test::inflation_scenario(), disc_mesh(10.0, 3, ElementShape::quad), {}, nullptr, &other);
+  ASSERT_TRUE(coarse.converged) << coarse.message;
+  ASSERT_TRUE(other.has_factorization());
+  const EquilibriumSensitivity sensitivity(tethered_scenario(1.0, 0.5), mesh, base, &other);
+  EXPECT_TRUE(sensitivity.factorized());
 }
 
 }  // namespace

@@ -22,8 +22,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "fem/io/scenario_reader.hpp"
 #include "fem/solver/equilibrium_sensitivity.hpp"
@@ -43,6 +45,8 @@ struct Closure {
   Scenario scenario;
   ValveModel valve;
   SimulationResult result;
+  /// The solver the closure factorized with, holding its last factorization.
+  std::unique_ptr<LinearSolver> linear_solver = std::make_unique<LinearSolver>();
 };
 
 /// The valve with every quad split into two triangles along its shorter reference
@@ -82,7 +86,7 @@ Closure close_valve(const std::string& name, const std::string& extra = "",
   if (remesh) c.valve = remesh(c.valve);
   c.scenario = complete_valve_scenario(c.scenario, c.valve);
   validate_scenario(c.scenario, c.valve.mesh);
-  c.result = simulate(c.scenario, c.valve.mesh);
+  c.result = simulate(c.scenario, c.valve.mesh, {}, nullptr, c.linear_solver.get());
   return c;
 }
 
@@ -244,7 +248,10 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   stiffer.valve = load_valve(stiffer.scenario);
   stiffer.scenario = complete_valve_scenario(stiffer.scenario, stiffer.valve);
   ASSERT_EQ(stiffer.valve.mesh.node_count(), c.valve.mesh.node_count());
+  const auto warm_start = std::chrono::steady_clock::now();
   const SimulationResult warm = simulate(stiffer.scenario, stiffer.valve.mesh, {}, &start);
+  const double warm_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count();
   ASSERT_TRUE(warm.converged) << warm.message;
   EXPECT_LT(warm.newton_iterations, 20);
   const ClinicalMetrics& w = warm.metrics.back();
@@ -268,8 +275,28 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   };
   const double k = 0.03, h = 0.01 * k;
   ASSERT_EQ(p2_stiffness(k).springs.size(), c.scenario.springs.size());
-  const EquilibriumSensitivity sensitivity(c.scenario, c.valve.mesh, c.result);
+  // With the closure's own last factorization (simulate's linear_solver), and with a
+  // factorization of the state's tangent: the same derivative.
+  auto seconds_since = [](std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  };
+  const auto start_own = std::chrono::steady_clock::now();
+  const EquilibriumSensitivity own(c.scenario, c.valve.mesh, c.result);
+  const VectorXd own_derivative = own.state_derivative(p2_stiffness, k, 1e-4);
+  const double own_seconds = seconds_since(start_own);
+  const auto start_handed = std::chrono::steady_clock::now();
+  const EquilibriumSensitivity sensitivity(c.scenario, c.valve.mesh, c.result,
+                                           c.linear_solver.get());
   const VectorXd derivative = sensitivity.state_derivative(p2_stiffness, k, 1e-4);
+  const double handed_seconds = seconds_since(start_handed);
+  std::printf(
+      "prolapse, d x / d k(P2) with the closure's factorization %.2f s, factorizing "
+      "%.2f s (%s)\n",
+      handed_seconds, own_seconds,
+      sensitivity.factorized() ? "it factorized after all" : "no factorization");
+  EXPECT_FALSE(sensitivity.factorized());
+  EXPECT_LT((derivative - own_derivative).lpNorm<Eigen::Infinity>(),
+            1e-6 * own_derivative.lpNorm<Eigen::Infinity>());
   VectorXd resolved[2];
   for (int side = 0; side < 2; ++side) {
     const SimulationResult r =
@@ -297,6 +324,24 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   std::printf("prolapse, the adjoint of DOF %d: %.6f against the forward %.6f\n",
               static_cast<int>(moved), by_adjoint, derivative[moved]);
   EXPECT_NEAR(by_adjoint, derivative[moved], 1e-6 * std::abs(derivative[moved]));
+
+  // An optimizer's next evaluation: the stiffer valve warm-started again with the closure's
+  // solver carried (its ordering and place on the shift ladder): the path and state of a
+  // solver of its own (measured 2026-12-24: 4 steps either way, 1.60 s against 1.95 s).
+  const auto carried_start = std::chrono::steady_clock::now();
+  const SimulationResult carried =
+      simulate(stiffer.scenario, stiffer.valve.mesh, {}, &start, c.linear_solver.get());
+  const double carried_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - carried_start).count();
+  ASSERT_TRUE(carried.converged) << carried.message;
+  std::printf(
+      "prolapse, P2 chords +20 %% again with the closure's solver: %d Newton, %.2f s "
+      "(own solver: %d Newton, %.2f s)\n",
+      carried.newton_iterations, carried_seconds, warm.newton_iterations, warm_seconds);
+  EXPECT_EQ(carried.newton_iterations, warm.newton_iterations);
+  EXPECT_NEAR(carried.metrics.back().roa.area_cm2, w.roa.area_cm2, 1e-3 * w.roa.area_cm2);
+  EXPECT_NEAR(carried.metrics.back().contact.area_cm2, w.contact.area_cm2,
+              1e-3 * w.contact.area_cm2);
 }
 
 TEST(ValveClosureSlow, NormalValveCloses) {
