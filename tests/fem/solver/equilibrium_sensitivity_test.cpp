@@ -263,5 +263,33 @@ TEST(EquilibriumSensitivity, AFactorOfAnotherSizeIsNotUsed) {
   EXPECT_TRUE(sensitivity.factorized());
 }
 
+TEST(EquilibriumSensitivity, AFactorThatDoesNotServeIsReplacedByTheTangentsOwn) {
+  // A factor of the right size but of a diagonal matrix spread over twelve decades: as a
+  // preconditioner it scrambles the tangent, and GMRES does not converge with it.
+  const Mesh mesh = tethered_disc();
+  const ScenarioOfParameter drop = [](double d) { return tethered_scenario(1.0, d); };
+  const SimulationResult base = simulate(drop(0.5), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity own(drop(0.5), mesh, base);
+  const int n = static_cast<int>(own.free_dofs().size());
+  SparseMatrix scrambled(n, n);
+  for (int i = 0; i < n; ++i) scrambled.insert(i, i) = std::pow(10.0, (i * 7919 % 13) - 6.0);
+  LinearSolver wrong;
+  ASSERT_TRUE(wrong.factorize(scrambled, true).ok);
+  VectorXd probe;
+  ASSERT_FALSE(wrong
+                   .solve_with_held_factor(own.tangent(), VectorXd::Ones(n), &probe, 1e-10,
+                                           EquilibriumSensitivity::run_solver_iterations)
+                   .ok)
+      << "the scrambled factor serves: no test of the fallback";
+  const EquilibriumSensitivity handed(drop(0.5), mesh, base, &wrong);
+  EXPECT_FALSE(handed.factorized());
+  const VectorXd derivative = handed.state_derivative(drop, 0.5, 0.01);
+  EXPECT_TRUE(handed.factorized());
+  const VectorXd expected = own.state_derivative(drop, 0.5, 0.01);
+  EXPECT_LT((derivative - expected).lpNorm<Eigen::Infinity>(),
+            1e-8 * expected.lpNorm<Eigen::Infinity>());
+}
+
 }  // namespace
 }  // namespace valveplan::fem
