@@ -87,6 +87,7 @@ EquilibriumSensitivity::EquilibriumSensitivity(const Scenario& scenario, const M
   VectorXd residual;
   const double energy = problem.evaluate(free_state_, &residual, &tangent_);
   const double forces = problem.force_scale(free_state_);
+  force_scale_ = forces;
   if (!std::isfinite(energy) || !(residual.norm() <= equilibrium_tolerance * forces))
     throw ConfigError("result",
                       "the result's last state is not an equilibrium of the scenario "
@@ -127,6 +128,20 @@ EquilibriumSensitivity::Evaluation EquilibriumSensitivity::difference(
   VP_CHECK(step > 0.0, "the parameter's step must be positive");
   const Evaluation minus = evaluate_at(scenario_at(value - step));
   const Evaluation plus = evaluate_at(scenario_at(value + step));
+  // The mean of the two residuals is the residual at `value` to O(step^2): zero if the state
+  // balances scenario_at(value). A value the state was not solved for (another stiffness
+  // than the run's) would give the derivative at another point of nothing; the mean is then
+  // the first-order change over the mismatch, which beyond a tenth of the step stands out
+  // against the residuals' own difference.
+  const double mean = (0.5 * (minus.residual + plus.residual)).norm();
+  const double change = (plus.residual - minus.residual).norm();
+  if (!(mean <= equilibrium_tolerance * force_scale_ + 0.1 * change))
+    throw ConfigError("parameter",
+                      "the state is not an equilibrium of the scenario at the value given "
+                      "(|r| = " +
+                          std::to_string(mean) + " N there against forces of " +
+                          std::to_string(force_scale_) +
+                          " N): the value the run was solved at, or a smaller step?");
   return {(plus.residual - minus.residual) / (2.0 * step),
           (plus.state - minus.state) / (2.0 * step)};
 }

@@ -56,13 +56,15 @@ class EquilibriumSensitivity {
   /// dx/dp at the state [mm per unit of p], a full DOF vector, for the parameter
   /// `scenario_at` sets, at its value `value`, with the residual's differences over
   /// `value` -/+ `step`. `scenario_at(value)` must be the scenario the state was solved
-  /// for (the constructor checked its own scenario's balance, not this one's). Throws
-  /// ConfigError ("parameter") when the state is inadmissible at value -/+ step, and
-  /// std::runtime_error when the solve with the tangent fails.
+  /// for: the mean of the two residuals (the residual at `value` to O(step^2)) must be
+  /// within 1e-6 of the forces plus a tenth of the residuals' difference. Throws
+  /// ConfigError ("parameter") when it is not, or the state is inadmissible at value -/+
+  /// step, and std::runtime_error when the solve with the tangent fails.
   VectorXd state_derivative(const ScenarioOfParameter& scenario_at, double value,
                             double step) const;
 
-  /// The residual's derivative dr/dp on the free DOFs [N per unit of p] (see above).
+  /// The residual's derivative dr/dp on the free DOFs [N per unit of p] (see above; the
+  /// same check of `value`).
   VectorXd residual_derivative(const ScenarioOfParameter& scenario_at, double value,
                                double step) const;
 
@@ -94,6 +96,7 @@ class EquilibriumSensitivity {
 
   const Mesh& mesh_;
   double time_ = 0.0;
+  double force_scale_ = 0.0;  ///< the forces at the state [N] (ModelProblem::force_scale)
   std::vector<TermHistory> history_;
   VectorXd state_;
   VectorXd free_state_;

@@ -197,6 +197,20 @@ TEST(EquilibriumSensitivity, RefusesAStateThatDoesNotBalanceTheScenario) {
             "result");
 }
 
+TEST(EquilibriumSensitivity, RefusesAParameterValueTheStateWasNotSolvedAt) {
+  const Mesh mesh = tethered_disc();
+  const ScenarioOfParameter drop = [](double d) { return tethered_scenario(1.0, d); };
+  const SimulationResult base = simulate(drop(0.5), mesh);
+  ASSERT_TRUE(base.converged) << base.message;
+  const EquilibriumSensitivity sensitivity(drop(0.5), mesh, base);
+  // Solved with the anchor 0.5 mm down: 0.6 is not its value, 0.5 with a large step is.
+  EXPECT_EQ(test::config_error_key([&] { sensitivity.state_derivative(drop, 0.6, 0.01); }),
+            "parameter");
+  EXPECT_EQ(test::config_error_key([&] { sensitivity.residual_derivative(drop, 0.52, 0.01); }),
+            "parameter");
+  EXPECT_NO_THROW(sensitivity.state_derivative(drop, 0.5, 0.2));
+}
+
 TEST(EquilibriumSensitivity, RefusesARunThatDidNotConverge) {
   const Mesh mesh = tethered_disc();
   SimulationResult failed;
