@@ -41,8 +41,9 @@ class EquilibriumSensitivity {
   /// object.
   ///
   /// `run_solver`: the linear solver the run factorized with (simulate's `linear_solver`),
-  /// whose last factorization, of the tangent at the run's last Newton step, preconditions
-  /// the solves with this state's tangent instead of a factorization of its own. The
+  /// whose last factorization (of the symmetric part of a tangent near the state: the last
+  /// Newton step's, or with held factors an earlier step's) preconditions the solves with
+  /// this state's tangent instead of a factorization of its own. The
   /// tangent is factorized after all when a solve with the run's factor does not converge
   /// within run_solver_iterations. It must outlive the object and not be used elsewhere
   /// meanwhile; null: factorize here.
