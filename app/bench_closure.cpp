@@ -9,7 +9,7 @@
 //                           [--save-state FILE] [--load-state FILE] [--roa-variants on]
 //                           [--pairs points|elements] [--held-factor N]
 //                           [--scenario FILE] [--trace-steps FILE] [--coarse H]...
-//                           [--start-state FILE] [--start-history on|off]
+//                           [--start-state FILE] [--start-history on|off] [--repeat N]
 // --samples N (N > 1) closes the valve N - 1 more times with the pseudo-inertia scale moved
 // by -1 %, +1 %, -2 %, +2 %, ...: a parameter of the path only (every reported state is a
 // static equilibrium), so the spread of the closed state and of the step count over the
@@ -44,6 +44,10 @@
 // (/restart: the contact pair filter the state was solved under), or, with --start-history
 // off, with that history formed anew at the state: from the closed state itself this
 // measures what a warm start costs with and without the filter carried.
+// --repeat N (N > 1) runs the same closure N - 1 more times (from the same start, if any),
+// each with the linear solver the run before left (simulate's `linear_solver`: its ordering,
+// its place on the shift ladder, its last factor): what each evaluation of an optimizer that
+// keeps one solver per thread costs, e.g. `--start-state closed.h5 --set "..." --repeat 3`.
 #include <omp.h>
 
 #include <algorithm>
@@ -65,6 +69,7 @@
 #include "fem/metrics/coaptation_gap.hpp"
 #include "fem/metrics/contact_area_map.hpp"
 #include "fem/metrics/surface_intersections.hpp"
+#include "fem/solver/linear_solver.hpp"
 #include "fem/solver/model_builder.hpp"
 #include "fem/solver/simulation.hpp"
 #include "fem/valve/state_transfer.hpp"
@@ -343,7 +348,7 @@ std::optional<SimulationStart> close_coarse_levels(const Scenario& written,
 int run_benchmark(int argc, char** argv) {
   std::string valve_name = "builtin:prolapse";
   double mesh_size = 1.0, damping = -1.0, increment = -1.0;
-  int rounds = -1, log_every = 50, samples = 1, held_factor = -1;
+  int rounds = -1, log_every = 50, samples = 1, held_factor = -1, repeat = 1;
   bool log = false;
   std::string out, settings, save_state, load_state, pairs, scenario_file, trace_file;
   std::string start_state;
@@ -359,14 +364,15 @@ int run_benchmark(int argc, char** argv) {
       "  [--load-state FILE] [--roa-variants on|off] [--fold-map on|off]\n"
       "  [--pairs points|elements] [--held-factor N] [--scenario FILE]\n"
       "  [--trace-steps FILE] [--coarse H]... [--start-state FILE] [--start-history on|off]\n"
+      "  [--repeat N]\n"
       "  (see the file comment)\n";
   if (const std::optional<int> code = valveplan::app::check_benchmark_arguments(
           argc, argv,
-          {"--valve",        "--mesh-size",  "--damping",      "--increment", "--rounds",
-           "--log",          "--log-every",  "--out",          "--samples",   "--set",
-           "--save-state",   "--load-state", "--roa-variants", "--fold-map",  "--pairs",
-           "--held-factor",  "--scenario",   "--trace-steps",  "--coarse",    "--start-state",
-           "--start-history"},
+          {"--valve",         "--mesh-size",  "--damping",      "--increment", "--rounds",
+           "--log",           "--log-every",  "--out",          "--samples",   "--set",
+           "--save-state",    "--load-state", "--roa-variants", "--fold-map",  "--pairs",
+           "--held-factor",   "--scenario",   "--trace-steps",  "--coarse",    "--start-state",
+           "--start-history", "--repeat"},
           "valveplan-bench-closure", usage))
     return *code;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -393,6 +399,7 @@ int run_benchmark(int argc, char** argv) {
     if (key == "--coarse") coarse_sizes.push_back(benchmark_number(key, value));
     if (key == "--start-state") start_state = value;
     if (key == "--start-history") start_history = value == "on";
+    if (key == "--repeat") repeat = std::max(1, benchmark_integer(key, value));
   }
   if (!start_state.empty() && !coarse_sizes.empty()) {
     std::fprintf(stderr, "valveplan-bench-closure: --start-state excludes --coarse\n%s",
@@ -489,8 +496,11 @@ int run_benchmark(int argc, char** argv) {
     carried->time = scenario.steps.back().end_time;  // at full load, whatever it was saved at
     if (!start_history) carried->history.clear();
   }
+  // The run's own solver, handed in only to be carried to --repeat's runs (a fresh one: the
+  // same run as with none).
+  LinearSolver linear_solver;
   const SimulationResult result =
-      simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr);
+      simulate(scenario, valve.mesh, hooks, carried ? &*carried : nullptr, &linear_solver);
   const double wall = seconds_since(start);
   const Sample first = sample_of(result, scenario.solver.mass_damping);
   const bool converged = result.converged;
@@ -606,6 +616,13 @@ int run_benchmark(int argc, char** argv) {
             valve.landmarks.frame.to_local(result.positions.back().segment<3>(3 * n));
       write_vtk(local, std::filesystem::path(out) / "closed_valve_frame.vtk");
     }
+  }
+  if (repeat > 1) {
+    std::printf("  repeats (the same run, each with the linear solver of the run before):\n");
+    for (int k = 1; k < repeat; ++k)
+      print_sample(sample_of(
+          simulate(scenario, valve.mesh, {}, carried ? &*carried : nullptr, &linear_solver),
+          scenario.solver.mass_damping));
   }
   if (samples > 1) {
     std::printf("  samples (pseudo-inertia scale moved; the closed state should not move):\n");
