@@ -51,16 +51,24 @@ void expect_derivative_matches_resolves(const ScenarioOfParameter& scenario_at, 
       << "|dx/dp| " << scale;
 }
 
+// The gradient of x[dof] on the sensitivity's free DOFs: the unit vector of its free index.
+// False when `dof` is not free.
+bool unit_free_gradient(const EquilibriumSensitivity& sensitivity, int dof, VectorXd* gradient) {
+  const std::vector<int>& free = sensitivity.free_dofs();
+  const auto found = std::find(free.begin(), free.end(), dof);
+  if (found == free.end()) return false;
+  *gradient = VectorXd::Zero(static_cast<int>(free.size()));
+  (*gradient)[static_cast<int>(found - free.begin())] = 1.0;
+  return true;
+}
+
 // d x[dof] / dp by the adjoint of x[dof] (one solve, -lambda . dr/dp) against the forward
 // solve of each parameter (at its value, difference step 0.01).
 void expect_adjoint_matches_forward(
     const EquilibriumSensitivity& sensitivity, int dof,
     const std::vector<std::pair<const ScenarioOfParameter*, double>>& parameters) {
-  const std::vector<int>& free = sensitivity.free_dofs();
-  const auto found = std::find(free.begin(), free.end(), dof);
-  ASSERT_NE(found, free.end());
-  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
-  gradient[static_cast<int>(found - free.begin())] = 1.0;
+  VectorXd gradient;
+  ASSERT_TRUE(unit_free_gradient(sensitivity, dof, &gradient));
   const VectorXd lambda = sensitivity.adjoint(gradient);
   for (const auto& [parameter, value] : parameters) {
     const double forward = sensitivity.state_derivative(*parameter, value, 0.01)[dof];
@@ -169,10 +177,8 @@ TEST(EquilibriumSensitivity, TheAdjointOfANonSymmetricTangentUsesItsTranspose) {
   expect_adjoint_matches_forward(sensitivity, 3 * rim, {{&pressure, 13.332}});
 
   // The same with K for K^T is measurably off, so the check above could fail.
-  const std::vector<int>& free = sensitivity.free_dofs();
-  const int index = static_cast<int>(std::find(free.begin(), free.end(), 3 * rim) - free.begin());
-  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
-  gradient[index] = 1.0;
+  VectorXd gradient;
+  ASSERT_TRUE(unit_free_gradient(sensitivity, 3 * rim, &gradient));
   VectorXd untransposed;
   ASSERT_TRUE(sensitivity.linear_solver()
                   .solve_with_held_factor(k, gradient, &untransposed, 1e-12, 400)
@@ -238,11 +244,8 @@ void expect_run_factorization_serves(const ScenarioOfParameter& scenario_at, dou
   const double scale = by_own.lpNorm<Eigen::Infinity>();
   ASSERT_GT(scale, 0.0);
   EXPECT_LT((by_run - by_own).lpNorm<Eigen::Infinity>(), 1e-8 * scale);
-  const std::vector<int>& free = own.free_dofs();
-  const auto found = std::find(free.begin(), free.end(), dof);
-  ASSERT_NE(found, free.end());
-  VectorXd gradient = VectorXd::Zero(static_cast<int>(free.size()));
-  gradient[static_cast<int>(found - free.begin())] = 1.0;
+  VectorXd gradient;
+  ASSERT_TRUE(unit_free_gradient(own, dof, &gradient));
   const VectorXd lambda_own = own.adjoint(gradient);
   EXPECT_LT((handed.adjoint(gradient) - lambda_own).lpNorm<Eigen::Infinity>(),
             1e-8 * lambda_own.lpNorm<Eigen::Infinity>());
