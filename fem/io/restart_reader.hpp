@@ -4,8 +4,8 @@
 // restores the contact pair filter that state was solved under: from the same scenario it
 // is in balance there (no Newton step), and a changed one (other chord stiffness, another
 // pressure) starts from the old equilibrium (docs/closure_history.md, "Closure benchmark,
-// 2026-12-24": 3-5 steps for the prolapse with its P2 chords 5-50 % stiffer, against 260-290 for a
-// cold closure).
+// 2026-12-24": 3-5 steps for the prolapse with its P2 chords 5-50 % stiffer, against 260-290
+// for a cold closure).
 #pragma once
 
 #include <filesystem>

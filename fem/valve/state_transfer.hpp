@@ -2,8 +2,7 @@
 // valve at another mesh size: the start of mesh sequencing, where a closure solved on a
 // coarse mesh starts the finer mesh's solve (`valveplan-bench-closure --coarse`;
 // docs/closure_history.md, "Closure benchmark, 2026-12-24", where it is measured: the
-// default mesh reaches the ramp's
-// equilibrium from the carried state, but in no fewer steps).
+// default mesh reaches the ramp's equilibrium from the carried state, but in no fewer steps).
 //
 // Both meshes are the generator's leaflet grids (valve_model.hpp): node (i, j) lies on the
 // generator line of annulus node i at the fraction j / M of the leaflet height, so every
