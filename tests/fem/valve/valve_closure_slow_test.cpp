@@ -41,6 +41,11 @@
 namespace valveplan::fem {
 namespace {
 
+/// Wall seconds since `since`.
+double seconds_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
 struct Closure {
   Scenario scenario;
   ValveModel valve;
@@ -250,8 +255,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   ASSERT_EQ(stiffer.valve.mesh.node_count(), c.valve.mesh.node_count());
   const auto warm_start = std::chrono::steady_clock::now();
   const SimulationResult warm = simulate(stiffer.scenario, stiffer.valve.mesh, {}, &start);
-  const double warm_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count();
+  const double warm_seconds = seconds_since(warm_start);
   ASSERT_TRUE(warm.converged) << warm.message;
   EXPECT_LT(warm.newton_iterations, 20);
   const ClinicalMetrics& w = warm.metrics.back();
@@ -277,9 +281,6 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   ASSERT_EQ(p2_stiffness(k).springs.size(), c.scenario.springs.size());
   // With the closure's own last factorization (simulate's linear_solver), and with a
   // factorization of the state's tangent: the same derivative.
-  auto seconds_since = [](std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-  };
   const auto start_own = std::chrono::steady_clock::now();
   const EquilibriumSensitivity own(c.scenario, c.valve.mesh, c.result);
   const VectorXd own_derivative = own.state_derivative(p2_stiffness, k, 1e-4);
@@ -331,8 +332,7 @@ TEST(ValveClosureSlow, ProlapseClosesToAnEquilibriumWithP2Billowing) {
   const auto carried_start = std::chrono::steady_clock::now();
   const SimulationResult carried =
       simulate(stiffer.scenario, stiffer.valve.mesh, {}, &start, c.linear_solver.get());
-  const double carried_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - carried_start).count();
+  const double carried_seconds = seconds_since(carried_start);
   ASSERT_TRUE(carried.converged) << carried.message;
   std::printf(
       "prolapse, P2 chords +20 %% again with the closure's solver: %d Newton, %.2f s "
